@@ -1,0 +1,102 @@
+cmake_minimum_required(VERSION 3.25)
+project(shoal VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---- options ------------------------------------------------------------------------------------
+include(CheckLanguage)
+check_language(CUDA)
+if(CMAKE_CUDA_COMPILER)
+  set(_shoal_cuda_default ON)
+else()
+  set(_shoal_cuda_default OFF)
+endif()
+option(SHOAL_CUDA "Compile the CUDA parts (on when nvcc is found)" ${_shoal_cuda_default})
+option(SHOAL_MPI "Find Open MPI for the domain-decomposed build" OFF)
+option(SHOAL_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+option(SHOAL_BUILD_TESTS "Build the tests" ON)
+option(SHOAL_BUILD_BENCH "Build the benchmarks" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(SHOAL_CUDA)
+  if(NOT CMAKE_CUDA_COMPILER)
+    message(FATAL_ERROR "SHOAL_CUDA=ON but no CUDA compiler was found")
+  endif()
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 90)  # H100 / H200
+  endif()
+  enable_language(CUDA)
+  set(CMAKE_CUDA_STANDARD 17)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  message(STATUS "Shoal: CUDA parts enabled (${CMAKE_CUDA_COMPILER_VERSION}, arch ${CMAKE_CUDA_ARCHITECTURES})")
+else()
+  message(STATUS "Shoal: building without CUDA")
+endif()
+
+# ---- dependencies (Debian packages; see docs/architecture.md) -----------------------------------
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(SHOAL_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SHOAL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SHOAL_GIT_COMMIT)
+  set(SHOAL_GIT_COMMIT "unknown")
+endif()
+
+# Warnings are errors for our own code (host and device).
+set(SHOAL_WARNINGS $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Werror>
+                   $<$<COMPILE_LANGUAGE:CUDA>:-Werror=all-warnings -Xcompiler=-Wall,-Wextra,-Werror>)
+
+# ---- the solver library --------------------------------------------------------------------------
+add_library(shoal_core
+  src/case/parameters.cpp
+  src/case/loader.cpp
+  src/case/generate.cpp
+  src/neighbours/cell_list.cpp
+  src/solver/setup.cpp
+  src/solver/simulation.cpp
+  src/backends/cpu/cpu_backend.cpp
+  src/output/atomic_file.cpp
+  src/output/particle_writer.cpp
+  src/output/run_report.cpp
+  src/app/commands.cpp
+)
+target_include_directories(shoal_core PUBLIC include src)
+target_link_libraries(shoal_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 OpenMP::OpenMP_CXX)
+target_include_directories(shoal_core PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(shoal_core PRIVATE ${HDF5_C_LIBRARIES})
+target_compile_definitions(shoal_core PRIVATE SHOAL_GIT_COMMIT="${SHOAL_GIT_COMMIT}" SHOAL_VERSION="${PROJECT_VERSION}")
+target_compile_options(shoal_core PRIVATE ${SHOAL_WARNINGS})
+if(SHOAL_NATIVE)
+  target_compile_options(shoal_core PUBLIC -march=native)
+endif()
+
+if(SHOAL_CUDA)
+  # Device compilation of every physics term header: the CUDA backend calls these same functions.
+  add_library(shoal_device_terms STATIC src/backends/cuda/device_terms.cu)
+  target_include_directories(shoal_device_terms PUBLIC include src)
+  target_compile_options(shoal_device_terms PRIVATE ${SHOAL_WARNINGS})
+endif()
+
+add_executable(shoal src/app/main.cpp)
+target_link_libraries(shoal PRIVATE shoal_core)
+target_compile_options(shoal PRIVATE ${SHOAL_WARNINGS})
+
+# ---- tests and benchmarks ------------------------------------------------------------------------
+if(SHOAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SHOAL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

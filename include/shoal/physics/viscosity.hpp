@@ -1,0 +1,43 @@
+// Viscous terms of the momentum equation. XML keys: ViscoTreatment, Visco, ViscoBoundFactor.
+//
+// Artificial viscosity (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30:543), ViscoTreatment=1:
+//   for u_ab . x_ab < 0:  mu_ab = h u_ab.x_ab / (r^2 + eta^2),  Pi_ab = -alpha c0 mu_ab / rho_ab_mean,
+//   (du_a/dt)_V = - sum_b m_b Pi_ab grad_a W_ab.   alpha = Visco (x ViscoBoundFactor for wall pairs).
+// Laminar viscosity (Lo & Shao 2002, Appl. Ocean Res. 24:275; Morris et al. 1997), ViscoTreatment=3:
+//   (du_a/dt)_V = sum_b m_b 4 nu (x_ab . grad_a W_ab) / ((rho_a + rho_b)(r^2 + eta^2)) u_ab,  nu = Visco.
+// eta^2 = 0.01 h^2 keeps both finite for coincident particles.
+#pragma once
+#include "shoal/core/vec.hpp"
+
+namespace shoal {
+
+struct ArtificialViscosity {
+  static constexpr const char* name = "Monaghan1992";
+  real alpha_c0_h = 0;  // alpha * c0 * h
+  real bound_factor = 1;
+
+  // Acceleration contribution for one pair (to be added to du_a/dt).
+  SHOAL_HD Vec3f pair(const Vec3f& r_ab, real r2_eta2, const Vec3f& vel_ab, real rho_a, real rho_b, real mass_b,
+                      const Vec3f& grad_w, bool wall_pair) const {
+    const real vr = dot(vel_ab, r_ab);
+    if (vr >= 0) return Vec3f();
+    const real coef = wall_pair ? alpha_c0_h * bound_factor : alpha_c0_h;
+    const real pi_ab = -coef * vr / (r2_eta2 * real(0.5) * (rho_a + rho_b));  // = -alpha c0 mu / rho_mean
+    return grad_w * (-mass_b * pi_ab);
+  }
+};
+
+struct LaminarViscosity {
+  static constexpr const char* name = "LoShao2002";
+  real nu = 0;
+  real bound_factor = 1;
+
+  SHOAL_HD Vec3f pair(const Vec3f& r_ab, real r2_eta2, const Vec3f& vel_ab, real rho_a, real rho_b, real mass_b,
+                      const Vec3f& grad_w, bool wall_pair) const {
+    const real n = wall_pair ? nu * bound_factor : nu;
+    const real coef = mass_b * real(4) * n * dot(r_ab, grad_w) / ((rho_a + rho_b) * r2_eta2);
+    return vel_ab * coef;
+  }
+};
+
+}  // namespace shoal

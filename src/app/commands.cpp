@@ -1,0 +1,151 @@
+#include "app/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "case/loader.hpp"
+#include "case/parameters.hpp"
+#include "output/atomic_file.hpp"
+#include "output/run_report.hpp"
+#include "shoal/core/error.hpp"
+#include "solver/simulation.hpp"
+
+namespace shoal {
+
+namespace {
+
+struct CommandLine {
+  std::string command, case_file, out_dir;
+  std::vector<std::pair<std::string, std::string>> overrides;
+  bool quiet = false, markdown = false;
+  long max_steps = -1;
+};
+
+[[noreturn]] void usage_error(const std::string& msg) { throw CaseError("", 0, "usage", msg, "run 'shoal help'"); }
+
+CommandLine parse(const std::vector<std::string>& args) {
+  CommandLine cl;
+  if (args.empty()) usage_error("no command given");
+  cl.command = args[0];
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) usage_error("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--out") cl.out_dir = value();
+    else if (a == "--set") cl.overrides.push_back(parse_override(value()));
+    else if (a == "--backend") cl.overrides.push_back({"backend", value()});
+    else if (a == "--threads") cl.overrides.push_back({"threads", value()});
+    else if (a == "--gpu") { value(); usage_error("--gpu needs the CUDA backend, which this build does not have"); }
+    else if (a == "--quiet" || a == "-q") cl.quiet = true;
+    else if (a == "--markdown") cl.markdown = true;
+    else if (a == "--max-steps") {
+      const std::string v = value();
+      char* end = nullptr;
+      cl.max_steps = std::strtol(v.c_str(), &end, 10);
+      if (*end != '\0' || cl.max_steps < 0) usage_error("--max-steps needs a non-negative integer, got '" + v + "'");
+    } else if (!a.empty() && a[0] == '-') usage_error("unknown option '" + a + "'");
+    else if (cl.case_file.empty()) cl.case_file = a;
+    else usage_error("unexpected argument '" + a + "'");
+  }
+  return cl;
+}
+
+std::string params_table(bool markdown) {
+  std::ostringstream os;
+  if (markdown) {
+    os << "| key | type | default | range | units | meaning |\n|---|---|---|---|---|---|\n";
+  }
+  for (const auto& d : parameter_table()) {
+    std::string type = d.type == ParamType::Real ? "real" : d.type == ParamType::Int ? "integer"
+                     : d.type == ParamType::Vec3 ? "x y z" : d.type == ParamType::String ? "text" : "choice";
+    std::string range;
+    if (d.type == ParamType::Enum) {
+      for (const auto& c : d.choices) range += (range.empty() ? "" : ", ") + c.first + " (" + std::to_string(c.second) + ")";
+    } else if (d.type != ParamType::String) {
+      std::ostringstream r;
+      r << d.min << " .. " << d.max;
+      range = r.str();
+    }
+    const std::string def = d.default_value.empty() ? "required" : d.default_value;
+    if (markdown)
+      os << "| `" << d.key << "` | " << type << " | " << def << " | " << range << " | " << d.units << " | " << d.help << " |\n";
+    else
+      os << d.key << " (" << type << ", default " << def << ", " << range << ", " << d.units << "): " << d.help << "\n";
+  }
+  return os.str();
+}
+
+int check(const CommandLine& cl) {
+  Simulation sim(load_case(cl.case_file, cl.overrides));
+  const auto& s = sim.setup();
+  const auto& c = s.constants;
+  const auto& f = s.formulation;
+  const auto& p = sim.initial_particles();
+  std::printf("case        %s (%s, %dD)\n", cl.case_file.c_str(), sim.spec().name.c_str(), c.dim);
+  std::printf("particles   %zu total: %zu fluid, %zu fixed boundary, %zu moving boundary\n", p.size(), p.count(kFluid),
+              p.count(kFixedBound), p.count(kMovingBound));
+  std::printf("dp          %g m   h %g m (h/dp %.4g)   support 2h %g m\n", c.dp, c.h, c.h / c.dp, 2 * c.h);
+  std::printf("sound       c0 %.4g m/s (hswl %.4g m)   B %.6g Pa   rho0 %g   gamma %g\n", c.c0, c.hswl, c.b, c.rho0, c.gamma);
+  std::printf("mass        fluid %g kg, boundary %g kg%s\n", c.mass_fluid, c.mass_bound, c.dim == 2 ? " (per metre in y)" : "");
+  std::printf("time step   first %.4g s (%s)   DtMin %.4g s   CFL %g%s\n", f.dt_fixed > 0 ? f.dt_fixed : f.dt_ini,
+              f.dt_fixed > 0 ? "DtFixed" : "DtIni", f.dt_min, f.cfl, f.dt_fixed > 0 ? "   fixed" : "");
+  std::printf("terms       kernel %s; viscosity %s, Visco %g (x%g at walls); density diffusion %s (delta %g); "
+              "walls DBC; integrator %s%s\n",
+              name_of(f.kernel), name_of(f.visco), f.visco_value, f.visco_bound_factor, name_of(f.diffusion),
+              f.diffusion_delta, name_of(f.step),
+              f.step == StepAlgorithm::Verlet ? (" (Euler every " + std::to_string(f.verlet_steps) + ")").c_str() : "");
+  std::printf("backend     %s\n", sim.backend_name().c_str());
+  std::printf("memory      about %.1f MiB\n", sim.memory_estimate_bytes() / 1048576.0);
+  const int outputs = int(std::floor(s.run.time_max / s.run.time_out + 1e-9)) + 1;
+  std::printf("output      TimeMax %g s, TimeOut %g s: %d particle outputs, about %.1f MiB\n", s.run.time_max,
+              s.run.time_out, outputs, outputs * p.size() * 53.0 / 1048576.0);
+  return 0;
+}
+
+int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
+  Simulation sim(load_case(cl.case_file, cl.overrides));
+  RunOptions opt;
+  opt.out_dir = cl.out_dir.empty() ? "runs/" + sim.spec().name : cl.out_dir;
+  opt.quiet = cl.quiet;
+  opt.max_steps = cl.max_steps;
+  opt.stop = stop;
+  make_directories(opt.out_dir);
+  const RunSummary s = sim.run(opt);
+  if (!cl.quiet) std::cerr << "output in " << opt.out_dir << "/ (particles.xdmf, run.json, log.txt)\n";
+  return s.exit_code;
+}
+
+}  // namespace
+
+std::string usage() {
+  return "usage: shoal run CASE.xml [-o DIR] [--set key=value]... [--threads N] [--backend cpu] [--quiet] [--max-steps N]\n"
+         "       shoal check CASE.xml [--set key=value]...\n"
+         "       shoal params [--markdown]\n"
+         "       shoal version\n"
+         "exit codes: 0 finished, 1 the physics failed, 2 bad input or usage, 3 interrupted\n";
+}
+
+int run_command_line(const std::vector<std::string>& args, const volatile std::sig_atomic_t* stop) {
+  if (!args.empty() && (args[0] == "help" || args[0] == "--help" || args[0] == "-h")) {
+    std::cout << usage();
+    return 0;
+  }
+  const CommandLine cl = parse(args);
+  if (cl.command == "version") {
+    std::cout << "shoal " << shoal_version() << " (" << shoal_git_commit() << ")\n";
+    return 0;
+  }
+  if (cl.command == "params") {
+    std::cout << params_table(cl.markdown);
+    return 0;
+  }
+  if (cl.command != "run" && cl.command != "check") usage_error("unknown command '" + cl.command + "'");
+  if (cl.case_file.empty()) usage_error("'shoal " + cl.command + "' needs a case file");
+  return cl.command == "run" ? run(cl, stop) : check(cl);
+}
+
+}  // namespace shoal

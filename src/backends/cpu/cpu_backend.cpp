@@ -1,0 +1,267 @@
+// CPU (OpenMP) backend: particle arrays in cell order, the dispatcher from the formulation to one
+// compiled force loop, and the integration stages.
+#include <omp.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "backends/cpu/forces.hpp"
+#include "shoal/physics/eos.hpp"
+#include "shoal/physics/integrators.hpp"
+#include "solver/backend.hpp"
+
+namespace shoal {
+
+namespace {
+
+using ForcesFn = StepMaxima (*)(const void* terms, const CellList&, const InteractionInput&, const InteractionOutput&);
+
+template <class K, class V, class D>
+StepMaxima forces_entry(const void* terms, const CellList& cells, const InteractionInput& in,
+                        const InteractionOutput& out) {
+  return compute_forces(*static_cast<const ForceTerms<K, V, D>*>(terms), cells, in, out);
+}
+
+// Owns the ForceTerms object of the selected combination and the matching loop.
+struct ForceKernel {
+  std::shared_ptr<void> terms;
+  ForcesFn fn = nullptr;
+  std::string description;
+};
+
+template <class K, class V, class D>
+ForceKernel make_kernel(const SimulationSetup& s, const K& kernel, const V& visco, const D& diffusion) {
+  auto terms = std::make_shared<ForceTerms<K, V, D>>();
+  const Constants& c = s.constants;
+  terms->kernel = kernel;
+  terms->viscosity = visco;
+  terms->diffusion = diffusion;
+  terms->support2 = real(c.support() * c.support());
+  terms->eta2 = real(c.eta2());
+  terms->mass_fluid = real(c.mass_fluid);
+  terms->mass_bound = real(c.mass_bound);
+  terms->two_d = c.dim == 2;
+  return {terms, &forces_entry<K, V, D>, std::string(name_of(s.formulation.kernel)) + " + " +
+                                              V::name + " + " + D::name};
+}
+
+template <class K, class V>
+ForceKernel select_diffusion(const SimulationSetup& s, const K& k, const V& v) {
+  const Constants& c = s.constants;
+  const real d2hc0 = real(s.formulation.diffusion_delta * 2.0 * c.h * c.c0);
+  switch (s.formulation.diffusion) {
+    case DiffusionKind::None: return make_kernel(s, k, v, NoDiffusion{});
+    case DiffusionKind::Molteni: return make_kernel(s, k, v, MolteniColagrossi2009{d2hc0});
+    case DiffusionKind::Fourtakas:
+      return make_kernel(s, k, v, Fourtakas2019{d2hc0, HydrostaticDensity(c.rho0, std::abs(c.gravity.z), c.b, c.gamma)});
+    case DiffusionKind::FourtakasFull:
+      return make_kernel(s, k, v,
+                         Fourtakas2019Full{d2hc0, HydrostaticDensity(c.rho0, std::abs(c.gravity.z), c.b, c.gamma)});
+  }
+  throw std::logic_error("unknown density diffusion");
+}
+
+template <class K>
+ForceKernel select_viscosity(const SimulationSetup& s, const K& k) {
+  const Formulation& f = s.formulation;
+  if (f.visco == ViscoKind::Artificial) {
+    ArtificialViscosity v;
+    v.alpha_c0_h = real(f.visco_value * s.constants.c0 * s.constants.h);
+    v.bound_factor = real(f.visco_bound_factor);
+    return select_diffusion(s, k, v);
+  }
+  LaminarViscosity v;
+  v.nu = real(f.visco_value);
+  v.bound_factor = real(f.visco_bound_factor);
+  return select_diffusion(s, k, v);
+}
+
+ForceKernel select_forces(const SimulationSetup& s) {
+  const Constants& c = s.constants;
+  if (s.formulation.kernel == KernelKind::Wendland) return select_viscosity(s, WendlandC2(c.h, c.dim));
+  return select_viscosity(s, CubicSpline(c.h, c.dim));
+}
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(v.size());
+  const long n = long(order.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) scratch[i] = v[order[i]];
+  v.swap(scratch);
+}
+
+class CpuBackend final : public Backend {
+ public:
+  CpuBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
+             const Vec3d& domain_max)
+      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0), domain_min_(domain_min),
+        domain_max_(domain_max), forces_(select_forces(s)) {
+    if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
+    cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim);
+    gravity_ = Vec3f(s.constants.gravity);
+  }
+
+  std::string name() const override {
+    return "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads): " + forces_.description;
+  }
+
+  void upload(const Particles& p) override {
+    pos_ = p.pos; vel_ = p.vel; rho_ = p.rho; type_ = p.type; id_ = p.id;
+    vel_prev_ = vel_; rho_prev_ = rho_;
+    ace_.assign(size(), Vec3f());
+    drho_.assign(size(), 0);
+    press_.assign(size(), 0);
+  }
+  void download(Particles& p) const override {
+    p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
+  }
+  std::size_t size() const override { return pos_.size(); }
+  std::size_t memory_bytes() const override {
+    const std::size_t per = sizeof(Vec3d) * 2 + sizeof(Vec3f) * 5 + sizeof(real) * 6 + 1 + 4 * 3;
+    return per * size() + cells_.cell_begin().size() * 4;
+  }
+
+  StepMaxima interact() override {
+    sort_by_cell();
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) press_[i] = eos_.pressure(rho_[i]);
+    InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), type_.data()};
+    InteractionOutput out{ace_.data(), drho_.data()};
+    return forces_.fn(forces_.terms.get(), cells_, in, out);
+  }
+
+  void symplectic_predictor(double dt) override {
+    pos0_ = pos_; vel0_ = vel_; rho0_ = rho_;
+    const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] == kFluid) {
+        const auto s = integrate::symplectic_predictor({pos_[i], vel_[i], rho_[i]}, ace_[i], drho_[i], gravity_, rdt);
+        pos_[i] = s.pos; vel_[i] = s.vel; rho_[i] = s.rho;
+      } else {
+        rho_[i] = integrate::clamp_wall_density(rho_[i] + real(0.5) * rdt * drho_[i], rho0);
+      }
+    }
+    predicted_ = true;
+  }
+
+  void symplectic_corrector(double dt) override {
+    if (!predicted_) throw std::logic_error("corrector without predictor");
+    const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] == kFluid) {
+        const auto s = integrate::symplectic_corrector({pos0_[i], vel0_[i], rho0_[i]}, ace_[i], drho_[i], rho_[i],
+                                                       gravity_, rdt);
+        pos_[i] = s.pos; vel_[i] = s.vel; rho_[i] = s.rho;
+      } else {
+        rho_[i] = integrate::clamp_wall_density(integrate::symplectic_density(rho0_[i], rho_[i], drho_[i], rdt), rho0);
+      }
+    }
+    predicted_ = false;
+  }
+
+  void verlet_step(double dt, bool euler) override {
+    const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      const integrate::FluidState prev{pos_[i], vel_prev_[i], rho_prev_[i]};
+      const integrate::FluidState cur{pos_[i], vel_[i], rho_[i]};
+      vel_prev_[i] = vel_[i];
+      rho_prev_[i] = rho_[i];
+      const auto s = integrate::verlet(prev, cur, ace_[i], drho_[i], gravity_, rdt, euler);
+      if (type_[i] == kFluid) {
+        pos_[i] = s.pos; vel_[i] = s.vel; rho_[i] = s.rho;
+      } else {
+        rho_[i] = integrate::clamp_wall_density(s.rho, rho0);
+      }
+    }
+  }
+
+  InvalidParticle exclude_invalid(double time, long step, std::vector<ExcludedParticle>& excluded) override {
+    const double lo = setup_.formulation.rho_out_min, hi = setup_.formulation.rho_out_max;
+    const bool two_d = setup_.constants.dim == 2;
+    const std::size_t n = size();
+    std::size_t removed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3d& p = pos_[i];
+      const Vec3f& v = vel_[i];
+      const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(v.x) &&
+                          std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(rho_[i]);
+      if (!finite) return {true, id_[i], p, v, rho_[i]};
+      if (type_[i] != kFluid) continue;
+      const bool out_rho = rho_[i] < lo || rho_[i] > hi;
+      const bool out_pos = p.x < domain_min_.x || p.x > domain_max_.x || p.z < domain_min_.z ||
+                           p.z > domain_max_.z || (!two_d && (p.y < domain_min_.y || p.y > domain_max_.y));
+      if (out_rho || out_pos) {
+        excluded.push_back({id_[i], p, v, rho_[i], out_rho ? ExclusionReason::Density : ExclusionReason::Position,
+                            time, step});
+        type_[i] = kExcludedMark;
+        ++removed;
+      }
+    }
+    if (removed) compact();
+    return {};
+  }
+
+ private:
+  static constexpr std::uint8_t kExcludedMark = 255;
+
+  void sort_by_cell() {
+    cells_.build(pos_, order_);
+    permute(pos_, order_, scratch_d3_);
+    permute(vel_, order_, scratch_f3_);
+    permute(rho_, order_, scratch_f_);
+    permute(type_, order_, scratch_u8_);
+    permute(id_, order_, scratch_u32_);
+    if (setup_.formulation.step == StepAlgorithm::Verlet) {
+      permute(vel_prev_, order_, scratch_f3_);
+      permute(rho_prev_, order_, scratch_f_);
+    } else if (predicted_) {
+      permute(pos0_, order_, scratch_d3_);
+      permute(vel0_, order_, scratch_f3_);
+      permute(rho0_, order_, scratch_f_);
+    }
+  }
+
+  void compact() {
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+      if (type_[i] == kExcludedMark) continue;
+      pos_[j] = pos_[i]; vel_[j] = vel_[i]; rho_[j] = rho_[i]; type_[j] = type_[i]; id_[j] = id_[i];
+      vel_prev_[j] = vel_prev_[i]; rho_prev_[j] = rho_prev_[i];
+      ++j;
+    }
+    pos_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
+    ace_.resize(j); drho_.resize(j); press_.resize(j);
+  }
+
+  SimulationSetup setup_;
+  TaitEos eos_;
+  Vec3d domain_min_, domain_max_;
+  Vec3f gravity_;
+  ForceKernel forces_;
+  CellList cells_;
+  std::vector<Vec3d> pos_, pos0_, scratch_d3_;
+  std::vector<Vec3f> vel_, vel0_, vel_prev_, ace_, scratch_f3_;
+  std::vector<real> rho_, rho0_, rho_prev_, drho_, press_, scratch_f_;
+  std::vector<std::uint8_t> type_, scratch_u8_;
+  std::vector<std::uint32_t> id_, order_, scratch_u32_;
+  bool predicted_ = false;
+};
+
+}  // namespace
+
+const char* name_of(ExclusionReason r) { return r == ExclusionReason::Density ? "density" : "position"; }
+
+std::unique_ptr<Backend> make_cpu_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,
+                                          const Vec3d& domain_min, const Vec3d& domain_max) {
+  return std::make_unique<CpuBackend>(setup, grid_min, grid_max, domain_min, domain_max);
+}
+
+}  // namespace shoal

@@ -1,0 +1,25 @@
+// The particle arrays one interaction reads and writes, in cell-sorted order (raw pointers so that the
+// loops carry no container overhead; the CPU backend owns the memory).
+#pragma once
+#include <cstdint>
+
+#include "shoal/core/vec.hpp"
+#include "shoal/physics/time_step.hpp"
+
+namespace shoal {
+
+struct InteractionInput {
+  std::uint32_t n = 0;
+  const Vec3d* pos = nullptr;
+  const Vec3f* vel = nullptr;
+  const real* rho = nullptr;
+  const real* press = nullptr;
+  const std::uint8_t* type = nullptr;
+};
+
+struct InteractionOutput {
+  Vec3f* ace = nullptr;  // SPH acceleration, without gravity
+  real* drho = nullptr;  // d rho / dt
+};
+
+}  // namespace shoal

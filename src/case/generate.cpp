@@ -1,0 +1,158 @@
+#include "case/generate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <tuple>
+
+#include "shoal/core/error.hpp"
+
+namespace shoal {
+
+namespace {
+
+struct Lattice {
+  double dp;
+  int dim;
+  // Bin of a coordinate at a quarter of dp: points that coincide share it, lattice neighbours never do.
+  long index(double x) const { return std::lround(4.0 * x / dp); }
+};
+
+bool inside(const Vec3d& p, const BoxSpec& b, int dim) {
+  return p.x > b.min.x && p.x < b.max.x && p.z > b.min.z && p.z < b.max.z &&
+         (dim == 2 || (p.y > b.min.y && p.y < b.max.y));
+}
+
+// Visit the lattice points (i + 1/2) dp offsets from `min` within [min, max].
+template <class F>
+void for_each_point(const Vec3d& min, const Vec3d& max, double dp, int dim, F f) {
+  const long nx = lattice_count(max.x - min.x, dp);
+  const long ny = dim == 2 ? 1 : lattice_count(max.y - min.y, dp);
+  const long nz = lattice_count(max.z - min.z, dp);
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i)
+        f(Vec3d(min.x + (i + 0.5) * dp, dim == 2 ? 0.0 : min.y + (j + 0.5) * dp, min.z + (k + 0.5) * dp));
+}
+
+struct WallShell {  // region of a tank's wall layers
+  BoxSpec outer, inner;
+  bool contains(const Vec3d& p, int dim) const { return inside(p, outer, dim) && !inside(p, inner, dim); }
+};
+
+WallShell shell_of(const TankSpec& t, double dp, int dim) {
+  WallShell s;
+  s.inner = t.interior;
+  s.outer = t.interior;
+  const double w = t.layers * dp;
+  s.outer.min = s.outer.min - Vec3d(w, dim == 3 ? w : 0.0, w);
+  s.outer.max = s.outer.max + Vec3d(w, dim == 3 ? w : 0.0, t.closed_top ? w : 0.0);
+  if (!t.closed_top) s.inner.max.z += w;  // open top: the shell has no lid
+  return s;
+}
+
+}  // namespace
+
+long lattice_count(double length, double dp) { return long(std::floor(length / dp + 1e-6)); }
+
+Particles generate_particles(const CaseSpec& spec, const Constants& c) {
+  const int dim = spec.dim;
+  const double dp = c.dp;
+  const auto& geo = spec.geometry;
+  Particles parts;
+  std::set<std::tuple<long, long, long>> taken;  // boundary lattice sites already used
+  Lattice lat{dp, dim};
+
+  // Estimate before allocating anything large.
+  double estimate = 0;
+  for (const auto& f : geo.fluid) {
+    const Vec3d s = f.max - f.min;
+    estimate += double(lattice_count(s.x, dp)) * (dim == 2 ? 1.0 : double(lattice_count(s.y, dp))) *
+                double(lattice_count(s.z, dp));
+  }
+  if (estimate > 2e9)
+    throw CaseError(spec.file, geo.fluid.front().src.line, "<fluid>",
+                    "the fluid boxes would make " + std::to_string(estimate) + " particles (limit 2e9)",
+                    "increase dp");
+
+  // Hydrostatic density from the surface of the fluid box above (walls: any fluid box whose plan
+  // area, widened by 2h, contains the particle), clamped at rho0 above the water.
+  const auto density_at = [&](const Vec3d& p, double surface) {
+    if (!c.hydrostatic_init || surface <= p.z) return c.rho0;
+    const double pressure = c.rho0 * std::abs(c.gravity.z) * (surface - p.z);
+    return c.rho0 * std::pow(1.0 + pressure / c.b, 1.0 / c.gamma);
+  };
+  const auto wall_surface = [&](const Vec3d& p) {
+    double top = -1e300;
+    const double m = c.support();
+    for (const auto& f : geo.fluid) {
+      const bool over = p.x > f.min.x - m && p.x < f.max.x + m && (dim == 2 || (p.y > f.min.y - m && p.y < f.max.y + m));
+      if (over) top = std::max(top, f.max.z);
+    }
+    return top;
+  };
+  const auto add_bound = [&](const Vec3d& p) {
+    const auto key = std::make_tuple(lat.index(p.x), dim == 2 ? 0L : lat.index(p.y), lat.index(p.z));  // quarter-dp bins
+    if (!taken.insert(key).second) return;
+    parts.push(p, Vec3f(), real(density_at(p, wall_surface(p))), kFixedBound, std::uint32_t(parts.size()));
+  };
+
+  std::vector<WallShell> shells;
+  for (const auto& t : geo.tanks) {
+    const WallShell s = shell_of(t, dp, dim);
+    shells.push_back(s);
+    const size_t before = parts.size();
+    for_each_point(s.outer.min, s.outer.max, dp, dim, [&](const Vec3d& p) {
+      if (!inside(p, s.inner, dim)) add_bound(p);
+    });
+    if (parts.size() == before)
+      throw CaseError(spec.file, t.interior.src.line, "<tank>", "makes no boundary particles", "check min/max and dp");
+  }
+  for (const auto& b : geo.solids) {
+    const size_t before = parts.size();
+    for_each_point(b.min, b.max, dp, dim, add_bound);
+    if (parts.size() == before)
+      throw CaseError(spec.file, b.src.line, "<solid>", "makes no particles: it is thinner than dp = " +
+                      std::to_string(dp), "make it at least dp thick on every axis");
+  }
+
+  for (const auto& f : geo.fluid) {
+    if (!inside(f.min + (f.max - f.min) * 0.5, geo.domain, dim))
+      throw CaseError(spec.file, f.src.line, "<fluid>", "the box lies outside <domain>", "enlarge the domain");
+    const size_t before = parts.size();
+    for_each_point(f.min, f.max, dp, dim, [&](const Vec3d& p) {
+      for (const auto& s : geo.solids) if (inside(p, s, dim)) return;
+      for (const auto& s : shells) if (s.contains(p, dim)) return;
+      if (!inside(p, geo.domain, dim)) return;
+      parts.push(p, Vec3f(), real(density_at(p, f.max.z)), kFluid, std::uint32_t(parts.size()));
+    });
+    if (parts.size() == before)
+      throw CaseError(spec.file, f.src.line, "<fluid>", "makes no particles",
+                      "the box is thinner than dp = " + std::to_string(dp) + " or lies inside a wall");
+  }
+  return parts;
+}
+
+}  // namespace shoal
+
+namespace shoal {
+
+double estimate_particle_count(const CaseSpec& spec, double dp) {
+  const int dim = spec.dim;
+  const auto count = [&](const Vec3d& min, const Vec3d& max) {
+    const Vec3d s = max - min;
+    return double(lattice_count(s.x, dp)) * (dim == 2 ? 1.0 : double(lattice_count(s.y, dp))) *
+           double(lattice_count(s.z, dp));
+  };
+  double n = 0;
+  for (const auto& f : spec.geometry.fluid) n += count(f.min, f.max);
+  for (const auto& s : spec.geometry.solids) n += count(s.min, s.max);
+  for (const auto& t : spec.geometry.tanks) {
+    const double w = t.layers * dp;
+    const Vec3d grow(w, dim == 3 ? w : 0.0, w);
+    n += count(t.interior.min - grow, t.interior.max + grow) - count(t.interior.min, t.interior.max);
+  }
+  return n;
+}
+
+}  // namespace shoal

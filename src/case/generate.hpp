@@ -1,0 +1,21 @@
+// Particle generation from the geometry of a case: lattice fill of fluid boxes, layers of boundary
+// particles for tanks and solid boxes. Deterministic order: boundaries first (in the order written),
+// then fluid; ids are that order.
+#pragma once
+#include "case/case_spec.hpp"
+#include "solver/particles.hpp"
+#include "solver/setup.hpp"
+
+namespace shoal {
+
+// Number of lattice points along one axis of a box of length `length` (points at (i + 1/2) dp).
+long lattice_count(double length, double dp);
+
+Particles generate_particles(const CaseSpec& spec, const Constants& constants);
+
+}  // namespace shoal
+
+namespace shoal {
+// Upper estimate of the particle count before generating (for the memory check).
+double estimate_particle_count(const CaseSpec& spec, double dp);
+}  // namespace shoal

@@ -1,0 +1,41 @@
+#include "neighbours/cell_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace shoal {
+
+void CellList::configure(const Vec3d& min, const Vec3d& max, double cell_size, int dim) {
+  dim_ = dim;
+  geo_.origin = min;
+  geo_.inv_cell = 1.0 / cell_size;
+  const auto n = [&](double len) { return std::max(1, int(std::ceil(len / cell_size))); };
+  geo_.nx = n(max.x - min.x);
+  geo_.ny = dim == 2 ? 1 : n(max.y - min.y);
+  geo_.nz = n(max.z - min.z);
+  if (dim == 2) geo_.origin.y = 0;
+  const double cells = double(geo_.nx) * geo_.ny * geo_.nz;
+  if (cells > 2e9) throw std::length_error("the cell grid would have more than 2e9 cells");
+  begin_.assign(geo_.cell_count() + 1, 0);
+}
+
+void CellList::build(const std::vector<Vec3d>& pos, std::vector<std::uint32_t>& order) {
+  const std::size_t n = pos.size();
+  const std::uint32_t nc = geo_.cell_count();
+  cell_.resize(n);
+  count_.assign(nc + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_[i] = geo_.cell_of(pos[i]);
+    ++count_[cell_[i] + 1];
+  }
+  begin_.resize(nc + 1);
+  begin_[0] = 0;
+  for (std::uint32_t c = 0; c < nc; ++c) begin_[c + 1] = begin_[c] + count_[c + 1];
+  // count_ now reused as the insertion cursor of each cell
+  std::copy(begin_.begin(), begin_.end() - 1, count_.begin());
+  order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order[count_[cell_[i]]++] = std::uint32_t(i);
+}
+
+}  // namespace shoal

@@ -1,0 +1,61 @@
+// What a backend (CPU or CUDA) does for the solver: it owns the particle memory, the neighbour list and
+// the loops; the solver owns the order of the stages and the time step. One instance runs one case.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shoal/physics/time_step.hpp"
+#include "solver/particles.hpp"
+#include "solver/setup.hpp"
+
+namespace shoal {
+
+enum class ExclusionReason : int { Density = 0, Position = 1 };
+const char* name_of(ExclusionReason r);
+
+struct ExcludedParticle {
+  std::uint32_t id;
+  Vec3d pos;
+  Vec3f vel;
+  real rho;
+  ExclusionReason reason;
+  double time;
+  long step;
+};
+
+// A particle whose state is not a number: the run cannot go on.
+struct InvalidParticle {
+  bool found = false;
+  std::uint32_t id = 0;
+  Vec3d pos;
+  Vec3f vel;
+  real rho = 0;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;
+  virtual void upload(const Particles& particles) = 0;
+  virtual void download(Particles& particles) const = 0;
+  virtual std::size_t size() const = 0;
+  virtual std::size_t memory_bytes() const = 0;
+
+  // Neighbour list, equation of state and force interaction at the current state.
+  virtual StepMaxima interact() = 0;
+  // Symplectic: saves the state at t^n and advances to t^{n+1/2} with the last interaction.
+  virtual void symplectic_predictor(double dt) = 0;
+  // Symplectic: from the saved state at t^n to t^{n+1} with the interaction at t^{n+1/2}.
+  virtual void symplectic_corrector(double dt) = 0;
+  virtual void verlet_step(double dt, bool euler) = 0;
+  // Removes fluid particles whose density left the allowed range or that left the domain, appending
+  // them to `excluded`; reports the first particle with a non-finite state (and removes nothing then).
+  virtual InvalidParticle exclude_invalid(double time, long step, std::vector<ExcludedParticle>& excluded) = 0;
+};
+
+std::unique_ptr<Backend> make_cpu_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,
+                                          const Vec3d& domain_min, const Vec3d& domain_max);
+
+}  // namespace shoal

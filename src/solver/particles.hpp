@@ -1,0 +1,33 @@
+// Host particle arrays (structure of arrays). Backends copy what they need; the host copy is what
+// output, gauges and checkpoints read.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "shoal/core/vec.hpp"
+
+namespace shoal {
+
+enum ParticleType : std::uint8_t { kFluid = 0, kFixedBound = 1, kMovingBound = 2 };
+
+inline bool is_bound(std::uint8_t type) { return type != kFluid; }
+
+struct Particles {
+  std::vector<Vec3d> pos;
+  std::vector<Vec3f> vel;
+  std::vector<real> rho;
+  std::vector<std::uint8_t> type;
+  std::vector<std::uint32_t> id;
+
+  std::size_t size() const { return pos.size(); }
+  void push(const Vec3d& p, const Vec3f& v, real density, std::uint8_t t, std::uint32_t i) {
+    pos.push_back(p); vel.push_back(v); rho.push_back(density); type.push_back(t); id.push_back(i);
+  }
+  std::size_t count(std::uint8_t t) const {
+    std::size_t n = 0;
+    for (auto x : type) n += x == t;
+    return n;
+  }
+};
+
+}  // namespace shoal

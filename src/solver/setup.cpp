@@ -1,0 +1,86 @@
+#include "solver/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shoal/core/error.hpp"
+
+namespace shoal {
+
+const char* name_of(KernelKind k) { return k == KernelKind::Wendland ? "WendlandC2" : "CubicSpline"; }
+const char* name_of(ViscoKind k) { return k == ViscoKind::Artificial ? "Artificial (Monaghan1992)" : "Laminar (LoShao2002)"; }
+const char* name_of(DiffusionKind k) {
+  switch (k) {
+    case DiffusionKind::None: return "none";
+    case DiffusionKind::Molteni: return "MolteniColagrossi2009";
+    case DiffusionKind::Fourtakas: return "Fourtakas2019";
+    case DiffusionKind::FourtakasFull: return "Fourtakas2019Full";
+  }
+  return "?";
+}
+const char* name_of(StepAlgorithm k) { return k == StepAlgorithm::Verlet ? "Verlet" : "Symplectic"; }
+
+SimulationSetup make_setup(const CaseSpec& spec) {
+  const ParameterSet& p = spec.params;
+  const auto fail = [&](const std::string& key, const std::string& msg, const std::string& hint = "") {
+    throw CaseError(p.value(key).origin, 0, "parameter '" + key + "'", msg, hint);
+  };
+  SimulationSetup s;
+  Constants& c = s.constants;
+  c.dim = spec.dim;
+  c.dp = p.number("dp");
+  const double hdp = p.number("hdp");
+  if (hdp > 0 && p.given("coefh")) fail("hdp", "give either hdp or coefh, not both");
+  c.h = hdp > 0 ? hdp * c.dp : p.number("coefh") * std::sqrt(double(spec.dim)) * c.dp;
+  if (c.h < 0.9 * c.dp) fail(hdp > 0 ? "hdp" : "coefh", "h/dp = " + std::to_string(c.h / c.dp) + " is below 0.9",
+                             "a kernel that small sees no neighbours; use h/dp >= 1.2");
+  c.rho0 = p.number("rho0");
+  c.gamma = p.number("gamma");
+  c.gravity = p.vec("gravity");
+  if (spec.dim == 2 && c.gravity.y != 0) fail("gravity", "a 2D case (x-z plane) cannot have gravity along y");
+  c.hydrostatic_init = p.integer("rhopgradient") == 2;
+
+  double top = -1e300, bottom = 1e300;
+  for (const auto& f : spec.geometry.fluid) { top = std::max(top, f.max.z); bottom = std::min(bottom, f.min.z); }
+  c.hswl = p.number("hswl") > 0 ? p.number("hswl") : top - bottom;
+  const double g = norm(c.gravity);
+  if (p.number("speedsound") > 0) {
+    c.c0 = p.number("speedsound");
+  } else {
+    if (g == 0) fail("speedsound", "with zero gravity c0 cannot come from coefsound", "give speedsound");
+    c.c0 = p.number("coefsound") * std::sqrt(g * c.hswl);
+  }
+  c.b = c.c0 * c.c0 * c.rho0 / c.gamma;
+  c.mass_fluid = c.mass_bound = c.rho0 * std::pow(c.dp, spec.dim);
+
+  Formulation& f = s.formulation;
+  f.kernel = KernelKind(p.integer("Kernel"));
+  f.visco = ViscoKind(p.integer("ViscoTreatment"));
+  f.visco_value = p.number("Visco");
+  f.visco_bound_factor = p.number("ViscoBoundFactor");
+  f.diffusion = DiffusionKind(p.integer("DensityDT"));
+  f.diffusion_delta = p.number("DensityDTvalue");
+  f.step = StepAlgorithm(p.integer("StepAlgorithm"));
+  f.verlet_steps = p.integer("VerletSteps");
+  f.cfl = p.number("CFLnumber");
+  f.dt_ini = p.number("DtIni") > 0 ? p.number("DtIni") : c.h / c.c0;
+  f.dt_min = p.number("DtMin") > 0 ? p.number("DtMin") : p.number("CoefDtMin") * c.h / c.c0;
+  f.dt_fixed = p.number("DtFixed");
+  f.rho_out_min = p.number("RhopOutMin");
+  f.rho_out_max = p.number("RhopOutMax");
+  if (f.rho_out_min >= f.rho_out_max) fail("RhopOutMin", "must be below RhopOutMax");
+  if (c.rho0 <= f.rho_out_min || c.rho0 >= f.rho_out_max)
+    fail("rho0", "rho0 must lie inside [RhopOutMin, RhopOutMax]");
+  if (f.visco == ViscoKind::Laminar && f.visco_value > 1e-2)
+    fail("Visco", "a laminar viscosity of " + std::to_string(f.visco_value) + " m^2/s is implausible",
+         "Visco is the kinematic viscosity nu for laminar viscosity (water: 1e-6)");
+
+  RunSettings& r = s.run;
+  r.time_max = p.number("TimeMax");
+  r.time_out = p.number("TimeOut");
+  r.backend = BackendKind(p.integer("backend"));
+  r.threads = p.integer("threads");
+  return s;
+}
+
+}  // namespace shoal

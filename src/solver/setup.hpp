@@ -1,0 +1,57 @@
+// Constants and formulation derived from a CaseSpec: the run-time choices, checked for consistency.
+#pragma once
+#include <string>
+
+#include "case/case_spec.hpp"
+#include "shoal/core/vec.hpp"
+
+namespace shoal {
+
+enum class KernelKind : int { Cubic = 1, Wendland = 2 };
+enum class StepAlgorithm : int { Verlet = 1, Symplectic = 2 };
+enum class ViscoKind : int { Artificial = 1, Laminar = 3 };
+enum class DiffusionKind : int { None = 0, Molteni = 1, Fourtakas = 2, FourtakasFull = 3 };
+enum class BackendKind : int { Cpu = 0, Cuda = 1 };
+
+struct Constants {
+  int dim = 2;
+  double dp = 0, h = 0, rho0 = 1000, gamma = 7, c0 = 0, b = 0, hswl = 0;
+  double mass_fluid = 0, mass_bound = 0;
+  Vec3d gravity;
+  bool hydrostatic_init = true;
+  double eta2() const { return 0.01 * h * h; }
+  double support() const { return 2.0 * h; }
+};
+
+struct Formulation {
+  KernelKind kernel = KernelKind::Wendland;
+  ViscoKind visco = ViscoKind::Artificial;
+  double visco_value = 0, visco_bound_factor = 1;
+  DiffusionKind diffusion = DiffusionKind::None;
+  double diffusion_delta = 0.1;
+  StepAlgorithm step = StepAlgorithm::Symplectic;
+  int verlet_steps = 40;
+  double cfl = 0.2, dt_ini = 0, dt_min = 0, dt_fixed = 0;
+  double rho_out_min = 700, rho_out_max = 1300;
+};
+
+struct RunSettings {
+  double time_max = 0, time_out = 0;
+  BackendKind backend = BackendKind::Cpu;
+  int threads = 0;
+};
+
+struct SimulationSetup {
+  Constants constants;
+  Formulation formulation;
+  RunSettings run;
+};
+
+SimulationSetup make_setup(const CaseSpec& spec);
+
+const char* name_of(KernelKind k);
+const char* name_of(ViscoKind k);
+const char* name_of(DiffusionKind k);
+const char* name_of(StepAlgorithm k);
+
+}  // namespace shoal

@@ -1,0 +1,222 @@
+#include "solver/simulation.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "case/generate.hpp"
+#include "output/log.hpp"
+#include "output/particle_writer.hpp"
+#include "output/run_report.hpp"
+#include "shoal/core/error.hpp"
+
+namespace shoal {
+
+namespace {
+
+constexpr double kBytesPerParticle = 160;  // all backend arrays plus host copies, rounded up
+
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0;
+}
+
+std::string format_duration(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  char buf[32];
+  const long t = long(s + 0.5);
+  if (t >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t / 60) % 60);
+  else if (t >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", t);
+  return buf;
+}
+
+}  // namespace
+
+Simulation::Simulation(CaseSpec spec) : spec_(std::move(spec)), setup_(make_setup(spec_)) {
+  const Constants& c = setup_.constants;
+  const double estimate = estimate_particle_count(spec_, c.dp);
+  const BoxSpec& dom = spec_.geometry.domain;
+  const Vec3d ext = dom.max - dom.min;
+  const double cells = (ext.x / c.support() + 3) * (c.dim == 3 ? ext.y / c.support() + 3 : 1) *
+                       (ext.z / c.support() + 3);
+  memory_estimate_ = std::size_t(estimate * kBytesPerParticle + cells * 8);
+  const double phys = physical_memory_bytes();
+  if (phys > 0 && double(memory_estimate_) > 0.8 * phys) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "the case needs about " << memory_estimate_ / 1073741824.0 << " GiB (" << estimate
+       << " particles) but this machine has " << phys / 1073741824.0 << " GiB";
+    throw CaseError(spec_.file, 0, "parameter 'dp'", os.str(), "increase dp or shrink the geometry");
+  }
+  initial_ = generate_particles(spec_, c);
+  if (initial_.count(kFluid) == 0) throw CaseError(spec_.file, 0, "<geometry>", "the geometry makes no fluid particles");
+
+  // The cell grid covers the domain and every particle (walls may stand outside the domain).
+  grid_min_ = dom.min;
+  grid_max_ = dom.max;
+  for (const auto& p : initial_.pos) {
+    grid_min_ = Vec3d(std::min(grid_min_.x, p.x), std::min(grid_min_.y, p.y), std::min(grid_min_.z, p.z));
+    grid_max_ = Vec3d(std::max(grid_max_.x, p.x), std::max(grid_max_.y, p.y), std::max(grid_max_.z, p.z));
+  }
+  const double margin = c.support();
+  grid_min_ = grid_min_ - Vec3d(margin, c.dim == 3 ? margin : 0, margin);
+  grid_max_ = grid_max_ + Vec3d(margin, c.dim == 3 ? margin : 0, margin);
+  if (setup_.run.backend == BackendKind::Cuda)
+    throw CaseError(spec_.params.value("backend").origin, 0, "parameter 'backend'",
+                    "this build of Shoal has no CUDA backend yet", "use backend=cpu");
+  backend_ = make_cpu_backend(setup_, grid_min_, grid_max_, dom.min, dom.max);
+  current_ = initial_;
+}
+
+Simulation::~Simulation() = default;
+
+std::string Simulation::backend_name() const { return backend_->name(); }
+
+RunSummary Simulation::run(const RunOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  const Formulation& f = setup_.formulation;
+  const Constants& c = setup_.constants;
+  const RunSettings& rs = setup_.run;
+  const bool files = !opt.out_dir.empty();
+  std::unique_ptr<ParticleWriter> writer;
+  Log log;
+  if (files) {
+    writer = std::make_unique<ParticleWriter>(opt.out_dir);
+    log = Log(opt.out_dir + "/log.txt", opt.quiet);
+  } else {
+    log = Log("", true);
+  }
+  const bool tty = isatty(STDERR_FILENO);
+
+  RunSummary s;
+  s.particles_initial = initial_.size();
+  s.fluid_initial = initial_.count(kFluid);
+  s.dt_min = std::numeric_limits<double>::infinity();
+  s.status = "running";
+  excluded_.clear();
+  backend_->upload(initial_);
+  log.line("shoal " + std::string(shoal_version()) + ": " + spec_.file + " (" + std::to_string(s.particles_initial) +
+           " particles, " + std::to_string(s.fluid_initial) + " fluid)");
+  log.line("backend: " + backend_->name());
+
+  long last_written = -1;
+  const auto write_outputs = [&](double t, long step) {
+    if (!files) return;
+    last_written = step;
+    backend_->download(current_);
+    writer->write(current_, c, t, step);
+    s.outputs = writer->frames();
+    write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);
+    write_run_json(opt.out_dir + "/run.json", *this, s);
+  };
+  const auto choose_dt = [&](double dt_cfl) {
+    if (f.dt_fixed > 0) return f.dt_fixed;
+    if (!std::isfinite(dt_cfl)) throw PhysicsError("the time step is not finite (NaN velocity or acceleration)");
+    if (dt_cfl < f.dt_min) { ++s.dt_min_hits; return f.dt_min; }
+    return dt_cfl;
+  };
+
+  const auto start = clock::now();
+  auto last_progress = start;
+  double t = 0;
+  long step = 0;
+  double next_out = rs.time_out;
+  double dt_next = f.dt_fixed > 0 ? f.dt_fixed : f.dt_ini;
+  int verlet_counter = 0;
+  write_outputs(0, 0);
+  try {
+    while (t < rs.time_max * (1 - 1e-12)) {
+      if (opt.max_steps >= 0 && step >= opt.max_steps) break;
+      if (opt.stop && *opt.stop) { s.status = "interrupted"; s.exit_code = 3; s.message = "interrupted by signal"; break; }
+      double dt;
+      if (f.step == StepAlgorithm::Symplectic) {
+        dt = dt_next;
+        const StepMaxima pre = backend_->interact();
+        backend_->symplectic_predictor(dt);
+        const StepMaxima cor = backend_->interact();
+        backend_->symplectic_corrector(dt);
+        dt_next = choose_dt(std::min(cfl_time_step(pre, c.h, c.c0, f.cfl), cfl_time_step(cor, c.h, c.c0, f.cfl)));
+      } else {
+        dt = choose_dt(cfl_time_step(backend_->interact(), c.h, c.c0, f.cfl));
+        const bool euler = ++verlet_counter >= f.verlet_steps;
+        if (euler) verlet_counter = 0;
+        backend_->verlet_step(dt, euler);
+      }
+      t += dt;
+      ++step;
+      s.dt_min = std::min(s.dt_min, dt);
+      s.dt_max = std::max(s.dt_max, dt);
+      const std::size_t before = excluded_.size();
+      const InvalidParticle bad = backend_->exclude_invalid(t, step, excluded_);
+      for (std::size_t i = before; i < excluded_.size(); ++i) {
+        const auto& e = excluded_[i];
+        (e.reason == ExclusionReason::Density ? s.excluded_density : s.excluded_position)++;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "excluded particle %u (%s) at step %ld, t = %.6f s, x = (%.4f, %.4f, %.4f), rho = %.2f",
+                      e.id, name_of(e.reason), step, t, e.pos.x, e.pos.y, e.pos.z, double(e.rho));
+        if (tty && !opt.quiet) std::fputs("\n", stderr);
+        log.line(buf);
+      }
+      if (bad.found) {
+        char buf[240];
+        std::snprintf(buf, sizeof buf, "particle %u has a non-finite state at step %ld, t = %.6f s: x = (%g, %g, %g), u = (%g, %g, %g), rho = %g",
+                      bad.id, step, t, bad.pos.x, bad.pos.y, bad.pos.z, double(bad.vel.x), double(bad.vel.y),
+                      double(bad.vel.z), double(bad.rho));
+        throw PhysicsError(buf);
+      }
+      if (backend_->size() == initial_.size() - s.fluid_initial)
+        throw PhysicsError("every fluid particle has been excluded");
+      if (t >= next_out * (1 - 1e-12)) {
+        write_outputs(t, step);
+        while (next_out <= t * (1 + 1e-12)) next_out += rs.time_out;
+      }
+      const auto now = clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() >= opt.progress_every_s) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        const double eta = t > 0 ? wall * (rs.time_max - t) / t : 0;
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s   step %ld   %.0f steps/s   %zu particles   dt %.2e s   ETA %s",
+                      t, rs.time_max, step, step / wall, backend_->size(), dt, format_duration(eta).c_str());
+        log.progress(buf, tty);
+      }
+    }
+    if (s.status == "running") { s.status = "finished"; s.exit_code = 0; }
+  } catch (const PhysicsError& e) {
+    s.status = "failed";
+    s.exit_code = 1;
+    s.message = e.what();
+    if (tty && !opt.quiet) std::fputs("\n", stderr);
+    log.line(std::string("error: ") + e.what());
+  }
+  s.steps = step;
+  s.time = t;
+  s.wall_s = std::chrono::duration<double>(clock::now() - start).count();
+  backend_->download(current_);
+  s.particles_final = current_.size();
+  s.fluid_final = current_.count(kFluid);
+  if (!std::isfinite(s.dt_min)) s.dt_min = 0;
+  if (files) {
+    if (s.status != "failed" && last_written != step) writer->write(current_, c, t, step);
+    if (s.status == "failed") {
+      log.line("the last output step on disk is the last good state; excluded.csv and run.json say what happened");
+    }
+    s.outputs = writer->frames();
+    write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);
+    write_run_json(opt.out_dir + "/run.json", *this, s);
+  }
+  if (tty && !opt.quiet) std::fputs("\n", stderr);
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s: %ld steps, t = %.4f s, %.1f s wall, %.3g particle-steps/s, %zu excluded",
+                s.status.c_str(), step, t, s.wall_s, s.particle_steps_per_s(), excluded_.size());
+  log.line(buf);
+  return s;
+}
+
+}  // namespace shoal

@@ -1,0 +1,62 @@
+// One run of a case: set-up, particle generation, the time loop, outputs and the summary.
+#pragma once
+#include <csignal>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "case/case_spec.hpp"
+#include "solver/backend.hpp"
+#include "solver/particles.hpp"
+#include "solver/setup.hpp"
+
+namespace shoal {
+
+struct RunOptions {
+  std::string out_dir;   // empty: no files (tests)
+  bool quiet = false;
+  long max_steps = -1;   // stop after this many steps (benchmarks, tests); -1 = run to TimeMax
+  const volatile std::sig_atomic_t* stop = nullptr;  // set asynchronously (SIGINT) to interrupt
+  double progress_every_s = 2.0;
+};
+
+struct RunSummary {
+  std::string status = "not started";  // finished | failed | interrupted
+  int exit_code = 0;                   // 0 finished, 1 physics failed, 3 interrupted
+  std::string message;
+  long steps = 0;
+  double time = 0, wall_s = 0;
+  double dt_min = 0, dt_max = 0;
+  long dt_min_hits = 0;
+  std::size_t particles_initial = 0, particles_final = 0, fluid_initial = 0, fluid_final = 0;
+  std::size_t excluded_density = 0, excluded_position = 0;
+  int outputs = 0;
+  double particle_steps_per_s() const { return wall_s > 0 ? double(particles_initial) * steps / wall_s : 0; }
+};
+
+class Simulation {
+ public:
+  explicit Simulation(CaseSpec spec);
+  ~Simulation();
+
+  const CaseSpec& spec() const { return spec_; }
+  const SimulationSetup& setup() const { return setup_; }
+  const Particles& initial_particles() const { return initial_; }
+  const Particles& particles() const { return current_; }  // host copy after run()
+  const std::vector<ExcludedParticle>& excluded() const { return excluded_; }
+  std::size_t memory_estimate_bytes() const { return memory_estimate_; }
+  std::string backend_name() const;
+
+  RunSummary run(const RunOptions& options);
+
+ private:
+  CaseSpec spec_;
+  SimulationSetup setup_;
+  Particles initial_, current_;
+  std::vector<ExcludedParticle> excluded_;
+  std::unique_ptr<Backend> backend_;
+  Vec3d grid_min_, grid_max_;
+  std::size_t memory_estimate_ = 0;
+};
+
+}  // namespace shoal

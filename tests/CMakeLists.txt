@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Each test executable gets one ctest label; make test runs all but `slow` and `cuda`.
+function(shoal_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE shoal_core GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${SHOAL_WARNINGS})
+  target_compile_definitions(${name} PRIVATE SHOAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             SHOAL_VALIDATION_DIR="${CMAKE_SOURCE_DIR}/../shared/validation"
+                             SHOAL_BINARY="$<TARGET_FILE:shoal>")
+  add_dependencies(${name} shoal)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+shoal_test(test_unit_kernels unit unit/test_kernels.cpp)
+shoal_test(test_unit_cell_list unit unit/test_cell_list.cpp)
+shoal_test(test_unit_terms unit unit/test_terms.cpp)
+shoal_test(test_unit_loader unit unit/test_loader.cpp)
+shoal_test(test_unit_generate unit unit/test_generate.cpp)
+shoal_test(test_unit_output unit unit/test_output.cpp)
+shoal_test(test_unit_cli unit unit/test_cli.cpp)
+shoal_test(test_regression_still_water regression regression/test_still_water.cpp)
+shoal_test(test_regression_dam_break regression regression/test_dam_break.cpp)
+
+# The output opens in a real reader (pyvista/VTK, offscreen): tools/check_xdmf.py.
+find_program(SHOAL_VENV_PYTHON NAMES python3 PATHS ${CMAKE_SOURCE_DIR}/.venv/bin NO_DEFAULT_PATH)
+if(SHOAL_VENV_PYTHON)
+  add_test(NAME xdmf_opens_in_vtk
+           COMMAND ${CMAKE_COMMAND} -E env VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow
+                   ${SHOAL_VENV_PYTHON} ${CMAKE_SOURCE_DIR}/tools/check_xdmf.py $<TARGET_FILE:shoal>
+                   ${CMAKE_SOURCE_DIR}/cases/DamBreak2D.xml ${CMAKE_BINARY_DIR}/xdmf_check)
+  set_tests_properties(xdmf_opens_in_vtk PROPERTIES LABELS unit)
+endif()
