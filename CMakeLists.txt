@@ -69,6 +69,7 @@ add_library(shoal_core
   src/output/atomic_file.cpp
   src/output/particle_writer.cpp
   src/output/run_report.cpp
+  src/measure/surge_front.cpp
   src/app/commands.cpp
 )
 target_include_directories(shoal_core PUBLIC include src)

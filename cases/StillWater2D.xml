@@ -6,7 +6,7 @@
 <case name="StillWater2D" dim="2">
   <parameters>
     <parameter key="dp" value="0.01"/>
-    <parameter key="hdp" value="1.5"/>
+    <parameter key="hdp" value="2.0" comment="at h/dp 1.5-1.7 the square lattice reorganises after ~1 s (velocity noise grows to 1e-2 m/s); 2.0 keeps it"/>
     <parameter key="coefsound" value="20"/>
     <parameter key="StepAlgorithm" value="symplectic"/>
     <parameter key="Visco" value="0.01"/>

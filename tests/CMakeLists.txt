@@ -5,6 +5,7 @@ include(GoogleTest)
 function(shoal_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE shoal_core GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${SHOAL_WARNINGS})
   target_compile_definitions(${name} PRIVATE SHOAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              SHOAL_VALIDATION_DIR="${CMAKE_SOURCE_DIR}/../shared/validation"

@@ -75,8 +75,9 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
                     "the fluid boxes would make " + std::to_string(estimate) + " particles (limit 2e9)",
                     "increase dp");
 
-  // Hydrostatic density from the surface of the fluid box above (walls: any fluid box whose plan
-  // area, widened by 2h, contains the particle), clamped at rho0 above the water.
+  // Hydrostatic density from the surface of the fluid box above. A wall particle takes the pressure of
+  // the water beside or above it: under a fluid box (within its plan area) or beside it (within 2h of its
+  // sides and above its bottom); elsewhere rho0, so that walls do not push on water that is not there.
   const auto density_at = [&](const Vec3d& p, double surface) {
     if (!c.hydrostatic_init || surface <= p.z) return c.rho0;
     const double pressure = c.rho0 * std::abs(c.gravity.z) * (surface - p.z);
@@ -84,8 +85,8 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
   };
   const auto wall_surface = [&](const Vec3d& p) {
     double top = -1e300;
-    const double m = c.support();
     for (const auto& f : geo.fluid) {
+      const double m = p.z >= f.min.z ? c.support() : 0.0;
       const bool over = p.x > f.min.x - m && p.x < f.max.x + m && (dim == 2 || (p.y > f.min.y - m && p.y < f.max.y + m));
       if (over) top = std::max(top, f.max.z);
     }

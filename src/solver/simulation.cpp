@@ -107,9 +107,11 @@ RunSummary Simulation::run(const RunOptions& opt) {
 
   long last_written = -1;
   const auto write_outputs = [&](double t, long step) {
-    if (!files) return;
+    if (!files && !opt.output_without_files) return;
     last_written = step;
     backend_->download(current_);
+    if (opt.on_output) opt.on_output(t, step, current_);
+    if (!files) return;
     writer->write(current_, c, t, step);
     s.outputs = writer->frames();
     write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);

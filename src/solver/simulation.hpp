@@ -1,6 +1,7 @@
 // One run of a case: set-up, particle generation, the time loop, outputs and the summary.
 #pragma once
 #include <csignal>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ struct RunOptions {
   long max_steps = -1;   // stop after this many steps (benchmarks, tests); -1 = run to TimeMax
   const volatile std::sig_atomic_t* stop = nullptr;  // set asynchronously (SIGINT) to interrupt
   double progress_every_s = 2.0;
+  // Called at every output time with the host particles (tests and in-process measurements).
+  std::function<void(double time, long step, const Particles&)> on_output;
+  bool output_without_files = false;  // call on_output at TimeOut intervals even when out_dir is empty
 };
 
 struct RunSummary {

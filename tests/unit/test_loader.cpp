@@ -1,2 +1,149 @@
+// Case loading: every shipped case loads, and each kind of bad input gives its own clear error naming
+// file, line and key (the exit code 2 is checked in test_cli.cpp).
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) { SUCCEED(); }
+
+#include <filesystem>
+#include <string>
+
+#include "case/loader.hpp"
+#include "shoal/core/error.hpp"
+#include "solver/simulation.hpp"
+#include "support/test_cases.hpp"
+
+namespace shoal {
+namespace {
+
+std::string error_of(const std::string& xml, const std::vector<std::pair<std::string, std::string>>& set = {}) {
+  try {
+    Simulation sim(load_case_from_string(xml, "bad.xml", set));
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kGood = testing::tank_case_2d(0.4, 0.2, 0.02);
+
+TEST(Loader, ShippedCasesLoad) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SHOAL_SOURCE_DIR) + "/cases")) {
+    if (entry.path().extension() != ".xml") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW({ Simulation sim(load_case(entry.path().string())); });
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
+
+TEST(Loader, GoodCaseLoads) { EXPECT_EQ(error_of(kGood), ""); }
+
+TEST(Loader, UnknownElementSuggests) {
+  std::string xml = kGood;
+  xml.replace(xml.find("<fluid "), 7, "<fluide ");
+  xml.replace(xml.find("/>", xml.find("<fluide")), 2, "></fluide>");
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("bad.xml:1: <fluide>: unknown element inside <geometry>"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean <fluid>"), std::string::npos) << e;
+}
+
+TEST(Loader, UnknownAttributeSuggests) {
+  std::string xml = kGood;
+  xml.replace(xml.find("layers="), 7, "layer=");
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("<tank>: unknown attribute 'layer'"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'layers'"), std::string::npos) << e;
+}
+
+TEST(Loader, UnknownParameterSuggests) {
+  const std::string e = error_of(kGood, {{"Viscoo", "0.1"}});
+  EXPECT_NE(e.find("parameter 'Viscoo': unknown key (did you mean 'Visco'?)"), std::string::npos) << e;
+}
+
+TEST(Loader, UnsupportedDualSphysicsKeySaysSo) {
+  const std::string e = error_of(kGood, {{"Shifting", "4"}});
+  EXPECT_NE(e.find("not supported by this version of Shoal"), std::string::npos) << e;
+}
+
+TEST(Loader, MissingRequiredParameter) {
+  std::string xml = kGood;
+  const auto at = xml.find("<parameter key=\"Visco\"");
+  xml.erase(at, xml.find("/>", at) + 2 - at);
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("missing required parameter 'Visco'"), std::string::npos) << e;
+}
+
+TEST(Loader, MissingAttribute) {
+  std::string xml = kGood;
+  const auto at = xml.find("max=", xml.find("<fluid"));
+  xml.erase(at, xml.find("\"", at + 5) + 1 - at);
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("<fluid>: missing attribute 'max'"), std::string::npos) << e;
+}
+
+TEST(Loader, ValueOutOfRangeNamesRange) {
+  const std::string e = error_of(kGood, {{"CFLnumber", "3"}});
+  EXPECT_NE(e.find("--set CFLnumber: parameter 'CFLnumber': value 3 is out of range [0.0001, 1]"), std::string::npos)
+      << e;
+}
+
+TEST(Loader, UnparsableNumber) {
+  std::string xml = kGood;
+  xml.replace(xml.find("value=\"0.01\""), 12, "value=\"0.0l\"");
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("bad.xml:1: parameter 'Visco': '0.0l' is not a number"), std::string::npos) << e;
+}
+
+TEST(Loader, BadEnumListsChoices) {
+  const std::string e = error_of(kGood, {{"Kernel", "gauss"}});
+  EXPECT_NE(e.find("'gauss' is not one of the choices (cubic=1, wendland=2)"), std::string::npos) << e;
+}
+
+TEST(Loader, UnreadableFile) {
+  try {
+    load_case("/nonexistent/case.xml");
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/case.xml: cannot read the file"), std::string::npos);
+  }
+}
+
+TEST(Loader, MalformedXmlNamesLine) {
+  const std::string e = error_of("<case dim=\"2\">\n<parameters>\n<parameter key=\"dp\" value=\"1\">\n</parameters></case>");
+  EXPECT_NE(e.find("bad.xml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;
+}
+
+TEST(Loader, GeometryWithoutParticles) {
+  std::string xml = kGood;
+  xml.replace(xml.find("<fluid min=\"0 0\" max=\"0.400000 0.200000\"/>"), 41, "<fluid min=\"0 0\" max=\"0.01 0.2\"/>");
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("<fluid>: makes no particles"), std::string::npos) << e;
+}
+
+TEST(Loader, MemoryBeyondTheMachine) {
+  const std::string e = error_of(kGood, {{"dp", "1e-6"}});
+  EXPECT_NE(e.find("the case needs about"), std::string::npos) << e;
+  EXPECT_NE(e.find("increase dp"), std::string::npos) << e;
+}
+
+TEST(Loader, DuplicateParameter) {
+  std::string xml = kGood;
+  xml.insert(xml.find("</parameters>"), "<parameter key=\"Visco\" value=\"0.02\"/>");
+  EXPECT_NE(error_of(xml).find("parameter 'Visco' is given twice"), std::string::npos);
+}
+
+TEST(Loader, SetOverridesFile) {
+  const CaseSpec s = load_case_from_string(kGood, "x.xml", {{"Visco", "0.05"}, {"Kernel", "cubic"}});
+  EXPECT_DOUBLE_EQ(s.params.number("Visco"), 0.05);
+  EXPECT_EQ(s.params.integer("Kernel"), 1);
+  EXPECT_EQ(s.params.value("Visco").origin, "--set Visco");
+}
+
+TEST(Loader, EnumsAcceptNumbersAndNames) {
+  EXPECT_EQ(load_case_from_string(kGood, "x", {{"DensityDT", "2"}}).params.integer("DensityDT"), 2);
+  EXPECT_EQ(load_case_from_string(kGood, "x", {{"DensityDT", "Fourtakas"}}).params.integer("DensityDT"), 2);
+  EXPECT_EQ(load_case_from_string(kGood, "x", {{"StepAlgorithm", "verlet"}}).params.integer("StepAlgorithm"), 1);
+}
+
+}  // namespace
+}  // namespace shoal

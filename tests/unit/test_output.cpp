@@ -1,2 +1,95 @@
+// Output: HDF5 round trip of every field, XDMF index well formed and pointing at existing files, no
+// temporary files left behind, run.json written.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) { SUCCEED(); }
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "case/loader.hpp"
+#include "output/particle_writer.hpp"
+#include "shoal/physics/eos.hpp"
+#include "solver/simulation.hpp"
+#include "support/test_cases.hpp"
+
+namespace shoal {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("shoal_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(Output, Hdf5RoundTrip) {
+  const fs::path dir = fresh_dir("h5");
+  Particles p;
+  for (int i = 0; i < 100; ++i)
+    p.push(Vec3d(0.1 * i, 1e-9 * i, 3.25 + i), Vec3f(real(i), real(-i), real(0.5 * i)), real(1000 + i),
+           std::uint8_t(i % 3), std::uint32_t(7 * i));
+  Constants c;
+  c.rho0 = 1000; c.gamma = 7; c.c0 = 50;
+  ParticleWriter w(dir.string());
+  w.write(p, c, 0.125, 42);
+  const ParticleFrame f = read_particle_frame((dir / "particles/step_0000.h5").string());
+  EXPECT_DOUBLE_EQ(f.time, 0.125);
+  EXPECT_EQ(f.step, 42);
+  ASSERT_EQ(f.particles.size(), p.size());
+  const TaitEos eos(1000, 7, 50);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(f.particles.pos[i].x, p.pos[i].x);
+    EXPECT_EQ(f.particles.pos[i].y, p.pos[i].y);
+    EXPECT_EQ(f.particles.pos[i].z, p.pos[i].z);
+    EXPECT_EQ(f.particles.vel[i].x, p.vel[i].x);
+    EXPECT_EQ(f.particles.vel[i].z, p.vel[i].z);
+    EXPECT_EQ(f.particles.rho[i], p.rho[i]);
+    EXPECT_EQ(f.particles.type[i], p.type[i]);
+    EXPECT_EQ(f.particles.id[i], p.id[i]);
+    EXPECT_EQ(f.pressure[i], eos.pressure(p.rho[i]));
+  }
+}
+
+TEST(Output, XdmfIndexesEveryStep) {
+  const fs::path dir = fresh_dir("xdmf");
+  Simulation sim(load_case_from_string(testing::tank_case_2d(0.3, 0.15, 0.02), "t.xml",
+                                       {{"TimeMax", "0.03"}, {"TimeOut", "0.01"}}));
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.quiet = true;
+  const RunSummary s = sim.run(opt);
+  ASSERT_EQ(s.status, "finished");
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile((dir / "particles.xdmf").string().c_str()), tinyxml2::XML_SUCCESS);
+  const auto* outer = doc.RootElement()->FirstChildElement("Domain")->FirstChildElement("Grid");
+  int grids = 0;
+  double last_t = -1;
+  for (const auto* g = outer->FirstChildElement("Grid"); g; g = g->NextSiblingElement("Grid")) {
+    const double t = g->FirstChildElement("Time")->DoubleAttribute("Value");
+    EXPECT_GT(t, last_t);
+    last_t = t;
+    const std::string item = g->FirstChildElement("Geometry")->FirstChildElement("DataItem")->GetText();
+    EXPECT_TRUE(fs::exists(dir / item.substr(0, item.find(':')))) << item;
+    int attrs = 0;
+    for (const auto* a = g->FirstChildElement("Attribute"); a; a = a->NextSiblingElement("Attribute")) ++attrs;
+    EXPECT_EQ(attrs, 5);
+    ++grids;
+  }
+  EXPECT_EQ(grids, s.outputs);
+  EXPECT_GE(grids, 4);  // t = 0, 0.01, 0.02, 0.03
+  EXPECT_NEAR(last_t, 0.03, 1e-3);
+  EXPECT_TRUE(fs::exists(dir / "run.json"));
+  EXPECT_TRUE(fs::exists(dir / "log.txt"));
+  EXPECT_TRUE(fs::exists(dir / "excluded.csv"));
+  for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  std::ifstream js(dir / "run.json");
+  const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"status\": \"finished\""), std::string::npos);
+  EXPECT_NE(json.find("\"density_diffusion\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shoal

@@ -1,2 +1,243 @@
+// Pair terms and their sums. References: exact properties of the discrete operators (antisymmetry ->
+// momentum conservation; consistency of SPH sums on a regular lattice), the Tait EOS inverse, the
+// Fourtakas et al. (2019) hydrostatic density difference, and the exactness of the Symplectic scheme
+// for constant acceleration.
 #include <gtest/gtest.h>
-TEST(Placeholder, Builds) { SUCCEED(); }
+
+#include <cmath>
+#include <random>
+
+#include "backends/cpu/forces.hpp"
+#include "shoal/physics/eos.hpp"
+#include "shoal/physics/integrators.hpp"
+
+namespace shoal {
+namespace {
+
+struct Patch {
+  std::vector<Vec3d> pos;
+  std::vector<Vec3f> vel, ace;
+  std::vector<real> rho, press, drho;
+  std::vector<std::uint8_t> type;
+  CellList cells;
+  InteractionInput in() const { return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), type.data()}; }
+  InteractionOutput out() { return {ace.data(), drho.data()}; }
+};
+
+// An n x n (x m in 3D) lattice patch of spacing dp, jittered, sorted by cell.
+Patch make_patch(int n, double dp, int dim, double jitter, unsigned seed, double h) {
+  Patch p;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int ny = dim == 3 ? n : 1;
+  std::vector<Vec3d> pos;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < n; ++i)
+        pos.emplace_back((i + 0.5 + jitter * u(rng)) * dp, dim == 3 ? (j + 0.5 + jitter * u(rng)) * dp : 0.0,
+                         (k + 0.5 + jitter * u(rng)) * dp);
+  p.cells.configure(Vec3d(-dp, dim == 3 ? -dp : 0, -dp), Vec3d((n + 1) * dp, (n + 1) * dp, (n + 1) * dp), 2 * h, dim);
+  std::vector<std::uint32_t> order;
+  p.cells.build(pos, order);
+  for (auto i : order) p.pos.push_back(pos[i]);
+  const std::size_t N = p.pos.size();
+  p.vel.resize(N); p.ace.resize(N); p.rho.resize(N); p.press.resize(N); p.drho.resize(N);
+  p.type.assign(N, kFluid);
+  return p;
+}
+
+template <class K, class V, class D>
+ForceTerms<K, V, D> terms(const K& k, const V& v, const D& d, double h, double mass, int dim) {
+  ForceTerms<K, V, D> t;
+  t.kernel = k; t.viscosity = v; t.diffusion = d;
+  t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
+  t.mass_fluid = t.mass_bound = real(mass);
+  t.two_d = dim == 2;
+  return t;
+}
+
+template <class K>
+void check_momentum(int dim) {
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * std::pow(dp, dim);
+  Patch p = make_patch(dim == 2 ? 30 : 10, dp, dim, 0.2, 7, h);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const TaitEos eos(rho0, 7, 20);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    p.vel[i] = Vec3f(real(u(rng)), dim == 3 ? real(u(rng)) : 0, real(u(rng)));
+    p.rho[i] = real(rho0 * (1 + 0.01 * u(rng)));
+    p.press[i] = eos.pressure(p.rho[i]);
+  }
+  ArtificialViscosity av;
+  av.alpha_c0_h = real(0.1 * 20 * h);
+  const auto t = terms(K(h, dim), av, Fourtakas2019Full{real(0.1 * 2 * h * 20), HydrostaticDensity(rho0, 9.81, eos.b, 7)},
+                       h, mass, dim);
+  compute_forces(t, p.cells, p.in(), p.out());
+  double sx = 0, sz = 0, scale = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    sx += mass * p.ace[i].x;
+    sz += mass * p.ace[i].z;
+    scale += mass * norm(p.ace[i]);
+  }
+  // Exact antisymmetry in float: only the summation round-off (~1e-7 per term) remains.
+  EXPECT_LT(std::abs(sx), 1e-5 * scale);
+  EXPECT_LT(std::abs(sz), 1e-5 * scale);
+}
+
+TEST(PairTerms, MomentumConservedWendland2D) { check_momentum<WendlandC2>(2); }
+TEST(PairTerms, MomentumConservedWendland3D) { check_momentum<WendlandC2>(3); }
+TEST(PairTerms, MomentumConservedCubic2D) { check_momentum<CubicSpline>(2); }
+
+TEST(PairTerms, ContinuityOfLinearVelocityField) {
+  // u = (alpha x, 0, 0) => div u = alpha, d rho/dt = -rho alpha. Interior particles of a regular lattice
+  // (one support away from the edges); SPH sum error at h/dp = 1.5 is below 1 %.
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, alpha = 0.5;
+  Patch p = make_patch(30, dp, 2, 0.0, 1, h);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    p.vel[i] = Vec3f(real(alpha * p.pos[i].x), 0, 0);
+    p.rho[i] = real(rho0);
+  }
+  const auto t = terms(WendlandC2(h, 2), ArtificialViscosity{}, NoDiffusion{}, h, rho0 * dp * dp, 2);
+  compute_forces(t, p.cells, p.in(), p.out());
+  int checked = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    if (x.x < 3 * h || x.x > 0.3 - 3 * h || x.z < 3 * h || x.z > 0.3 - 3 * h) continue;
+    EXPECT_NEAR(p.drho[i], -rho0 * alpha, 0.01 * rho0 * alpha);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(PairTerms, PressureGradientOfHydrostaticField) {
+  // P = rho0 g (H - z): -grad P / rho = +g z-hat. Two checks per interior particle:
+  //  - the float gather loop equals a double-precision all-pairs evaluation of the same symmetric sum to
+  //    0.3 % of g (float round-off of P_b - P_a ~ 100 Pa against P ~ 1e3 Pa);
+  //  - that sum is within 1.5 % of g: the symmetric form is not zeroth-order consistent (the P_a sum over
+  //    volumes that vary with the hydrostatic density, and the lattice normalisation), about 0.9 % here at
+  //    h/dp = 1.5. The non-conservative form of Michel et al. (2023) is the cure for this error.
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, g = 9.81, H = 0.3;
+  Patch p = make_patch(30, dp, 2, 0.0, 1, h);
+  const TaitEos eos(rho0, 7, 30);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const double pr = rho0 * g * (H - p.pos[i].z);
+    p.rho[i] = real(eos.density(pr));
+    p.press[i] = eos.pressure(p.rho[i]);
+  }
+  const WendlandC2 kernel(h, 2);
+  const double mass = rho0 * dp * dp;
+  const auto t = terms(kernel, ArtificialViscosity{}, NoDiffusion{}, h, mass, 2);
+  compute_forces(t, p.cells, p.in(), p.out());
+  int checked = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    if (x.x < 3 * h || x.x > 0.3 - 3 * h || x.z < 3 * h || x.z > 0.3 - 3 * h) continue;
+    double ax = 0, az = 0;
+    for (std::size_t b = 0; b < p.pos.size(); ++b) {
+      const Vec3d r = x - p.pos[b];
+      const double d = norm(r);
+      if (d == 0 || d > 2 * h) continue;
+      const double c = -mass * (double(p.press[i]) + p.press[b]) / (double(p.rho[i]) * p.rho[b]) *
+                       double(kernel.grad_factor(real(d)));
+      ax += c * r.x;
+      az += c * r.z;
+    }
+    EXPECT_NEAR(p.ace[i].z, az, 0.003 * g);
+    EXPECT_NEAR(p.ace[i].x, ax, 0.003 * g);
+    EXPECT_NEAR(az, g, 0.015 * g);
+    EXPECT_NEAR(ax, 0, 0.003 * g);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(PairTerms, FourtakasKeepsHydrostaticDensityMolteniDoesNot) {
+  // Fourtakas et al. 2019: the hydrostatic part of the density difference is removed, so D ~ 0 on a
+  // hydrostatic profile. The Molteni-Colagrossi term is ~ laplacian(rho), zero for the linear profile in
+  // the interior, but where the support is truncated (the top layers, a free surface) it pushes density
+  // up and erodes the profile (their 2019 paper's motivation). Checked in the top band of width 2h, away
+  // from the sides: Fourtakas must be below 2 % of Molteni there (float round-off of rho_a - rho_b is what
+  // remains).
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, g = 9.81, H = 0.3, c0 = 20;
+  Patch p = make_patch(30, dp, 2, 0.0, 1, h);
+  const TaitEos eos(rho0, 7, c0);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    p.rho[i] = real(eos.density(rho0 * g * (H - p.pos[i].z)));
+    p.press[i] = eos.pressure(p.rho[i]);
+  }
+  const real d = real(0.1 * 2 * h * c0);
+  auto t1 = terms(WendlandC2(h, 2), ArtificialViscosity{}, Fourtakas2019{d, HydrostaticDensity(rho0, g, eos.b, 7)}, h,
+                  rho0 * dp * dp, 2);
+  compute_forces(t1, p.cells, p.in(), p.out());
+  std::vector<real> fourtakas = p.drho;
+  auto t2 = terms(WendlandC2(h, 2), ArtificialViscosity{}, MolteniColagrossi2009{d}, h, rho0 * dp * dp, 2);
+  compute_forces(t2, p.cells, p.in(), p.out());
+  auto t0 = terms(WendlandC2(h, 2), ArtificialViscosity{}, NoDiffusion{}, h, rho0 * dp * dp, 2);
+  std::vector<real> molteni = p.drho;
+  compute_forces(t0, p.cells, p.in(), p.out());  // continuity alone (zero here: u = 0)
+  double f_sum = 0, m_sum = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    if (x.x < 3 * h || x.x > 0.3 - 3 * h || x.z < H - 2 * h) continue;
+    f_sum += std::abs(fourtakas[i] - p.drho[i]);
+    m_sum += std::abs(molteni[i] - p.drho[i]);
+  }
+  EXPECT_GT(m_sum, 0.0);
+  EXPECT_LT(f_sum, 0.02 * m_sum) << "Fourtakas should cancel the hydrostatic diffusion";
+}
+
+TEST(PairTerms, HydrostaticDensitySeriesMatchesPaperFormula) {
+  const double rho0 = 1000, g = 9.81, b = 1.12e6, gamma = 7;
+  const HydrostaticDensity hd(rho0, g, b, gamma);
+  for (double dz : {-0.06, -0.01, 0.003, 0.02, 0.06}) {
+    const double exact = rho0 * (std::pow(1 + rho0 * g * dz / b, 1 / gamma) - 1);
+    EXPECT_NEAR(hd.difference(real(dz)), exact, 1e-6 * std::abs(exact) + 1e-9);
+  }
+}
+
+TEST(PairTerms, ArtificialViscosityOnlyForApproachingPairs) {
+  ArtificialViscosity av;
+  av.alpha_c0_h = 1;
+  const Vec3f r(1, 0, 0), grad(-1, 0, 0);
+  EXPECT_EQ(norm(av.pair(r, 1.01f, Vec3f(1, 0, 0), 1000, 1000, 1, grad, false)), 0.0f);  // separating
+  EXPECT_GT(norm(av.pair(r, 1.01f, Vec3f(-1, 0, 0), 1000, 1000, 1, grad, false)), 0.0f);
+  av.bound_factor = 0;
+  EXPECT_EQ(norm(av.pair(r, 1.01f, Vec3f(-1, 0, 0), 1000, 1000, 1, grad, true)), 0.0f);
+}
+
+TEST(Eos, TaitInverse) {
+  const TaitEos eos(1000, 7, 50);
+  for (double p : {-1e4, 0.0, 1e3, 1e5}) EXPECT_NEAR(eos.pressure(real(eos.density(p))), p, 1e-5 * eos.b);
+  const TaitEos eos6(1000, 6, 50);  // the generic pow path
+  EXPECT_NEAR(eos6.pressure(real(eos6.density(2e4))), 2e4, 1e-5 * eos6.b);
+}
+
+TEST(Integrators, SymplecticExactForConstantAcceleration) {
+  const Vec3f g(0, 0, real(-9.81));
+  integrate::FluidState s{Vec3d(0, 0, 1), Vec3f(1, 0, 2), 1000};
+  double t = 0;
+  const real dt = real(1e-3);
+  for (int i = 0; i < 1000; ++i) {
+    const auto half = integrate::symplectic_predictor(s, Vec3f(), 0, g, dt);
+    s = integrate::symplectic_corrector(s, Vec3f(), 0, half.rho, g, dt);
+    t += dt;
+  }
+  EXPECT_NEAR(s.pos.x, t, 1e-5);
+  EXPECT_NEAR(s.pos.z, 1 + 2 * t - 0.5 * 9.81 * t * t, 1e-4);
+  EXPECT_NEAR(s.vel.z, 2 - 9.81 * t, 1e-4);
+}
+
+TEST(Integrators, SymplecticDensityIsExponentialToSecondOrder) {
+  // d rho/dt = -k rho has rho(t) = rho0 exp(-k t); the (2-eps)/(2+eps) update is its [1/1] Pade approximant.
+  real rho = 1000;
+  const real k = 2, dt = real(1e-3);
+  for (int i = 0; i < 500; ++i) {
+    const real half = rho + real(0.5) * dt * (-k * rho);
+    rho = integrate::symplectic_density(rho, half, -k * half, dt);
+  }
+  // Truncation (k dt)^3/12 per step is negligible; the bound is float round-off over 500 steps (500 x 6e-8).
+  EXPECT_NEAR(rho, 1000 * std::exp(-1.0), 5e-5 * 1000 * std::exp(-1.0));
+}
+
+}  // namespace
+}  // namespace shoal

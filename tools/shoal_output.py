@@ -1,0 +1,44 @@
+"""Reading a Shoal run directory: the XDMF index, the per-step HDF5 files, run.json and gauge CSVs."""
+import json
+import os
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+
+def frames(run_dir):
+    """List of (time, path to the step's HDF5 file), in output order, from particles.xdmf."""
+    root = ET.parse(os.path.join(run_dir, "particles.xdmf")).getroot()
+    out = []
+    for grid in root.iter("Grid"):
+        if grid.get("GridType") != "Uniform":
+            continue
+        t = float(grid.find("Time").get("Value"))
+        item = grid.find("Geometry/DataItem").text.strip()
+        out.append((t, os.path.join(run_dir, item.split(":")[0])))
+    return out
+
+
+def read_frame(path):
+    with h5py.File(path, "r") as f:
+        return {k: np.array(f[k]) for k in ("position", "velocity", "density", "pressure", "type", "id")}
+
+
+def run_info(run_dir):
+    with open(os.path.join(run_dir, "run.json")) as f:
+        return json.load(f)
+
+
+def load_reference_csv(path):
+    """A ../shared/validation CSV: '#' comment lines, one header row, then numbers."""
+    with open(path) as f:
+        lines = [l for l in f if not l.startswith("#") and l.strip()]
+    header = lines[0].strip().split(",")
+    data = np.array([[float(x) for x in l.strip().split(",")] for l in lines[1:]])
+    return {name: data[:, i] for i, name in enumerate(header)}
+
+
+def shared_dir():
+    here = os.path.dirname(os.path.abspath(__file__))
+    return os.path.normpath(os.path.join(here, "..", "..", "shared"))
