@@ -58,20 +58,21 @@ set(SHOAL_WARNINGS $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Werror>
                    $<$<COMPILE_LANGUAGE:CUDA>:-Werror=all-warnings -Xcompiler=-Wall,-Wextra,-Werror>)
 
 # ---- the solver library --------------------------------------------------------------------------
-add_library(shoal_core
-  src/case/parameters.cpp
-  src/case/loader.cpp
-  src/case/generate.cpp
-  src/neighbours/cell_list.cpp
-  src/solver/setup.cpp
-  src/solver/simulation.cpp
-  src/backends/cpu/cpu_backend.cpp
-  src/output/atomic_file.cpp
-  src/output/particle_writer.cpp
-  src/output/run_report.cpp
-  src/measure/surge_front.cpp
-  src/app/commands.cpp
+set(SHOAL_CORE_SOURCES
+  ${CMAKE_SOURCE_DIR}/src/case/parameters.cpp
+  ${CMAKE_SOURCE_DIR}/src/case/loader.cpp
+  ${CMAKE_SOURCE_DIR}/src/case/generate.cpp
+  ${CMAKE_SOURCE_DIR}/src/neighbours/cell_list.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/setup.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/simulation.cpp
+  ${CMAKE_SOURCE_DIR}/src/backends/cpu/cpu_backend.cpp
+  ${CMAKE_SOURCE_DIR}/src/output/atomic_file.cpp
+  ${CMAKE_SOURCE_DIR}/src/output/particle_writer.cpp
+  ${CMAKE_SOURCE_DIR}/src/output/run_report.cpp
+  ${CMAKE_SOURCE_DIR}/src/measure/surge_front.cpp
+  ${CMAKE_SOURCE_DIR}/src/app/commands.cpp
 )
+add_library(shoal_core ${SHOAL_CORE_SOURCES})
 target_include_directories(shoal_core PUBLIC include src)
 target_link_libraries(shoal_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 OpenMP::OpenMP_CXX)
 target_include_directories(shoal_core PRIVATE ${HDF5_INCLUDE_DIRS})

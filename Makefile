@@ -35,7 +35,7 @@ bench: build
 	OMP_NUM_THREADS=2 $(BUILD)/bench/bench_forces
 
 docs: build
-	$(BUILD)/shoal params --markdown > docs/xml-parameters.generated.md
+	{ cat docs/xml-elements.md; echo "## Parameters"; echo; $(BUILD)/shoal params --markdown; } > docs/xml-reference.md
 
 clean:
 	rm -rf $(BUILD)

@@ -6,8 +6,10 @@
 
 namespace shoal {
 
-void CellList::configure(const Vec3d& min, const Vec3d& max, double cell_size, int dim) {
+void CellList::configure(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor) {
   dim_ = dim;
+  span_ = divisor;
+  const double cell_size = support / divisor;
   geo_.origin = min;
   geo_.inv_cell = 1.0 / cell_size;
   const auto n = [&](double len) { return std::max(1, int(std::ceil(len / cell_size))); };

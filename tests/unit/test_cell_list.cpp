@@ -11,7 +11,7 @@
 namespace shoal {
 namespace {
 
-void check(int dim) {
+void check(int dim, int divisor) {
   const double cell = 0.1;
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -22,7 +22,7 @@ void check(int dim) {
     pos.emplace_back(x, dim == 3 ? 0.1 * (i % 7) : 0.0, z);
   }
   CellList cl;
-  cl.configure(Vec3d(0, 0, 0), Vec3d(1, 1, 1), cell, dim);
+  cl.configure(Vec3d(0, 0, 0), Vec3d(1, 1, 1), cell, dim, divisor);
   std::vector<std::uint32_t> order;
   cl.build(pos, order);
   std::vector<Vec3d> sorted(pos.size());
@@ -47,8 +47,10 @@ void check(int dim) {
   }
 }
 
-TEST(CellList, MatchesBruteForce2D) { check(2); }
-TEST(CellList, MatchesBruteForce3D) { check(3); }
+TEST(CellList, MatchesBruteForce2D) { check(2, 1); }
+TEST(CellList, MatchesBruteForce3D) { check(3, 1); }
+TEST(CellList, HalfCellsMatchBruteForce2D) { check(2, 2); }
+TEST(CellList, HalfCellsMatchBruteForce3D) { check(3, 2); }
 
 TEST(CellList, SortIsStable) {
   std::vector<Vec3d> pos(100, Vec3d(0.05, 0, 0.05));

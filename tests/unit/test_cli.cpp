@@ -104,3 +104,18 @@ TEST(Cli, InterruptExitsThreeAndKeepsOutput) {
 }
 
 }  // namespace
+
+namespace {
+
+// docs/xml-reference.md is generated from the parameter table (make docs); it must not drift from it.
+TEST(Cli, XmlReferenceIsUpToDate) {
+  const fs::path out = temp_path("params.md");
+  ASSERT_EQ(std::system((std::string(SHOAL_BINARY) + " params --markdown > " + out.string()).c_str()), 0);
+  std::ifstream a(out), b(std::string(SHOAL_SOURCE_DIR) + "/docs/xml-reference.md");
+  const std::string table((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string doc((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  ASSERT_GT(table.size(), 100u);
+  EXPECT_NE(doc.find(table), std::string::npos) << "run 'make docs' to regenerate docs/xml-reference.md";
+}
+
+}  // namespace

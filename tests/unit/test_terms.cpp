@@ -17,10 +17,14 @@ namespace {
 struct Patch {
   std::vector<Vec3d> pos;
   std::vector<Vec3f> vel, ace;
-  std::vector<real> rho, press, drho;
+  std::vector<real> rho, press, drho, inv_rho;
   std::vector<std::uint8_t> type;
   CellList cells;
-  InteractionInput in() const { return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), type.data()}; }
+  InteractionInput in() {
+    inv_rho.resize(rho.size());
+    for (std::size_t i = 0; i < rho.size(); ++i) inv_rho[i] = real(1) / rho[i];
+    return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), inv_rho.data(), type.data()};
+  }
   InteractionOutput out() { return {ace.data(), drho.data()}; }
 };
 

@@ -8,9 +8,10 @@
 
 namespace shoal::pressure_gradient {
 
-// Scalar coefficient c such that the pair acceleration is -m_b c grad_a W_ab.
-SHOAL_HD inline real symmetric_coef(real p_a, real p_b, real rho_a, real rho_b) {
-  return (p_a + p_b) / (rho_a * rho_b);
+// Scalar coefficient c such that the pair acceleration is -m_b c grad_a W_ab. Takes 1/rho (computed once
+// per particle) so that the pair loop does no division here.
+SHOAL_HD inline real symmetric_coef(real p_a, real p_b, real inv_rho_a, real inv_rho_b) {
+  return (p_a + p_b) * inv_rho_a * inv_rho_b;
 }
 
 }  // namespace shoal::pressure_gradient

@@ -2,6 +2,10 @@
 // compiled force loop, and the integration stages.
 #include <omp.h>
 
+#ifndef SHOAL_CELL_DIVISOR
+#define SHOAL_CELL_DIVISOR 2
+#endif
+
 #include <cmath>
 #include <stdexcept>
 
@@ -49,6 +53,11 @@ template <class K, class V>
 ForceKernel select_diffusion(const SimulationSetup& s, const K& k, const V& v) {
   const Constants& c = s.constants;
   const real d2hc0 = real(s.formulation.diffusion_delta * 2.0 * c.h * c.c0);
+#ifdef SHOAL_NO_DENSITY_DIFFUSION_CODE
+  if (s.formulation.diffusion != DiffusionKind::None)
+    throw std::invalid_argument("this benchmark build has no density diffusion code");
+  return make_kernel(s, k, v, NoDiffusion{});
+#endif
   switch (s.formulation.diffusion) {
     case DiffusionKind::None: return make_kernel(s, k, v, NoDiffusion{});
     case DiffusionKind::Molteni: return make_kernel(s, k, v, MolteniColagrossi2009{d2hc0});
@@ -93,12 +102,13 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::ve
 
 class CpuBackend final : public Backend {
  public:
+  static constexpr int kCellDivisor = SHOAL_CELL_DIVISOR;
   CpuBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
              const Vec3d& domain_max)
       : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0), domain_min_(domain_min),
         domain_max_(domain_max), forces_(select_forces(s)) {
     if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
-    cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim);
+    cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim, kCellDivisor);
     gravity_ = Vec3f(s.constants.gravity);
   }
 
@@ -112,6 +122,7 @@ class CpuBackend final : public Backend {
     ace_.assign(size(), Vec3f());
     drho_.assign(size(), 0);
     press_.assign(size(), 0);
+    inv_rho_.assign(size(), 0);
   }
   void download(Particles& p) const override {
     p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
@@ -126,8 +137,11 @@ class CpuBackend final : public Backend {
     sort_by_cell();
     const long n = long(size());
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) press_[i] = eos_.pressure(rho_[i]);
-    InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), type_.data()};
+    for (long i = 0; i < n; ++i) {
+      press_[i] = eos_.pressure(rho_[i]);
+      inv_rho_[i] = real(1) / rho_[i];
+    }
+    InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
     InteractionOutput out{ace_.data(), drho_.data()};
     return forces_.fn(forces_.terms.get(), cells_, in, out);
   }
@@ -238,7 +252,7 @@ class CpuBackend final : public Backend {
       ++j;
     }
     pos_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
-    ace_.resize(j); drho_.resize(j); press_.resize(j);
+    ace_.resize(j); drho_.resize(j); press_.resize(j); inv_rho_.resize(j);
   }
 
   SimulationSetup setup_;
@@ -249,7 +263,7 @@ class CpuBackend final : public Backend {
   CellList cells_;
   std::vector<Vec3d> pos_, pos0_, scratch_d3_;
   std::vector<Vec3f> vel_, vel0_, vel_prev_, ace_, scratch_f3_;
-  std::vector<real> rho_, rho0_, rho_prev_, drho_, press_, scratch_f_;
+  std::vector<real> rho_, rho0_, rho_prev_, drho_, press_, inv_rho_, scratch_f_;
   std::vector<std::uint8_t> type_, scratch_u8_;
   std::vector<std::uint32_t> id_, order_, scratch_u32_;
   bool predicted_ = false;

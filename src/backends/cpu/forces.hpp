@@ -44,6 +44,7 @@ StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, con
     real tensile_a = 0;
     if constexpr (Kernel::has_tensile_correction) tensile_a = Kernel::tensile_r(in.press[a], rho_a);
     const real p_a = in.press[a];
+    const real inv_rho_a = in.inv_rho[a];
 
     cells.for_each_neighbour_range(pos_a, [&](std::uint32_t first, std::uint32_t last) {
       for (std::uint32_t b = first; b < last; ++b) {
@@ -56,26 +57,33 @@ StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, con
         const Vec3f grad_w = r * t.kernel.grad_factor(dist);
         const Vec3f vel_ab = vel_a - in.vel[b];
         const real rho_b = in.rho[b];
+        const real inv_rho_b = in.inv_rho[b];
         const real mass_b = wall_b ? t.mass_bound : t.mass_fluid;
-        const real volume_b = mass_b / rho_b;
-        const real r2_eta2 = r2 + t.eta2;
+        const real volume_b = mass_b * inv_rho_b;
+        const real inv_r2_eta2 = real(1) / (r2 + t.eta2);
         div_sum += continuity::pair(volume_b, vel_ab, grad_w);
-        visc_dt = std::max(visc_dt, dot(vel_ab, r) / r2_eta2);
+        visc_dt = std::max(visc_dt, dot(vel_ab, r) * inv_r2_eta2);
         if (!fluid_a) continue;
 
-        real coef = pressure_gradient::symmetric_coef(p_a, in.press[b], rho_a, rho_b);
+        real coef = pressure_gradient::symmetric_coef(p_a, in.press[b], inv_rho_a, inv_rho_b);
         if constexpr (Kernel::has_tensile_correction)
           coef += t.kernel.tensile_f4(dist) * (tensile_a + Kernel::tensile_r(in.press[b], rho_b));
         ace -= grad_w * (mass_b * coef);
-        ace += t.viscosity.pair(r, r2_eta2, vel_ab, rho_a, rho_b, mass_b, grad_w, wall_b);
+        ace += t.viscosity.pair(r, inv_r2_eta2, vel_ab, rho_a, rho_b, mass_b, grad_w, wall_b);
+#ifndef SHOAL_NO_DENSITY_DIFFUSION_CODE  // defined only by the benchmark build that proves "off costs nothing"
         if constexpr (Diffusion::active)
-          t.diffusion.pair(diff, rho_a, rho_b, volume_b, dot(r, grad_w) / r2_eta2, r.z, real(0), wall_b);
+          t.diffusion.pair(diff, rho_a, rho_b, volume_b, dot(r, grad_w) * inv_r2_eta2, r.z, real(0), wall_b);
+#endif
       }
     });
 
     if (t.two_d) ace.y = 0;
     out.ace[a] = fluid_a ? ace : Vec3f();
+#ifndef SHOAL_NO_DENSITY_DIFFUSION_CODE
     out.drho[a] = rho_a * div_sum + (fluid_a ? diffusion_result(diff) : real(0));
+#else
+    out.drho[a] = rho_a * div_sum;
+#endif
     visc_max = std::max(visc_max, double(visc_dt));
     if (fluid_a) {
       ace_max = std::max(ace_max, double(norm(ace)));

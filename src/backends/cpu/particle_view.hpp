@@ -14,6 +14,7 @@ struct InteractionInput {
   const Vec3f* vel = nullptr;
   const real* rho = nullptr;
   const real* press = nullptr;
+  const real* inv_rho = nullptr;  // 1/rho, computed with the pressure (saves two divisions per pair)
   const std::uint8_t* type = nullptr;
 };
 

@@ -30,8 +30,8 @@ __global__ void all_pairs_forces(int n, const Vec3f* pos, const Vec3f* vel, cons
     const Vec3f vel_ab = vel[a] - vel[b];
     const real volume_b = mass / rho[b];
     div += continuity::pair(volume_b, vel_ab, grad_w);
-    acc -= grad_w * (mass * pressure_gradient::symmetric_coef(p_a, eos.pressure(rho[b]), rho[a], rho[b]));
-    acc += visco.pair(r, r2 + eta2, vel_ab, rho[a], rho[b], mass, grad_w, wall[b] != 0);
+    acc -= grad_w * (mass * pressure_gradient::symmetric_coef(p_a, eos.pressure(rho[b]), real(1) / rho[a], real(1) / rho[b]));
+    acc += visco.pair(r, real(1) / (r2 + eta2), vel_ab, rho[a], rho[b], mass, grad_w, wall[b] != 0);
     diffusion.pair(diff, rho[a], rho[b], volume_b, dot(r, grad_w) / (r2 + eta2), r.z, real(0), wall[b] != 0);
   }
   ace[a] = acc;
