@@ -6,7 +6,7 @@ build=${1:-build}
 .venv/bin/cmake --build "$build" --target bench_forces bench_forces_without_ddt_code -j "$(nproc)" >/dev/null
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 a=(); b=()
-for i in 1 2 3; do
+for i in 1 2 3 4 5; do
   a+=("$("$build/bench/bench_forces" ddt-off | awk '{for (i = 1; i <= NF; i++) if ($i == "ms") print $(i - 1)}')")
   b+=("$("$build/bench/bench_forces_without_ddt_code" ddt-off | awk '{for (i = 1; i <= NF; i++) if ($i == "ms") print $(i - 1)}')")
 done

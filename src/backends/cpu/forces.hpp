@@ -79,10 +79,10 @@ StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, con
 
     if (t.two_d) ace.y = 0;
     out.ace[a] = fluid_a ? ace : Vec3f();
-#ifndef SHOAL_NO_DENSITY_DIFFUSION_CODE
-    out.drho[a] = rho_a * div_sum + (fluid_a ? diffusion_result(diff) : real(0));
-#else
     out.drho[a] = rho_a * div_sum;
+#ifndef SHOAL_NO_DENSITY_DIFFUSION_CODE
+    if constexpr (Diffusion::active)
+      if (fluid_a) out.drho[a] += diffusion_result(diff);
 #endif
     visc_max = std::max(visc_max, double(visc_dt));
     if (fluid_a) {
