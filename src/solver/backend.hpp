@@ -53,6 +53,8 @@ class Backend {
   // Removes fluid particles whose density left the allowed range or that left the domain, appending
   // them to `excluded`; reports the first particle with a non-finite state (and removes nothing then).
   virtual InvalidParticle exclude_invalid(double time, long step, std::vector<ExcludedParticle>& excluded) = 0;
+  // Puts back the state from before the last step (after a failure, so that it can be written).
+  virtual void rewind_last_step() = 0;
 };
 
 std::unique_ptr<Backend> make_cpu_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,

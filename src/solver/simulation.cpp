@@ -170,6 +170,9 @@ RunSummary Simulation::run(const RunOptions& opt) {
         std::snprintf(buf, sizeof buf, "particle %u has a non-finite state at step %ld, t = %.6f s: x = (%g, %g, %g), u = (%g, %g, %g), rho = %g",
                       bad.id, step, t, bad.pos.x, bad.pos.y, bad.pos.z, double(bad.vel.x), double(bad.vel.y),
                       double(bad.vel.z), double(bad.rho));
+        backend_->rewind_last_step();
+        t -= dt;
+        --step;
         throw PhysicsError(buf);
       }
       if (backend_->size() == initial_.size() - s.fluid_initial)
@@ -206,8 +209,9 @@ RunSummary Simulation::run(const RunOptions& opt) {
   if (!std::isfinite(s.dt_min)) s.dt_min = 0;
   if (files) {
     if (s.status != "failed" && last_written != step) writer->write(current_, c, t, step);
-    if (s.status == "failed") {
-      log.line("the last output step on disk is the last good state; excluded.csv and run.json say what happened");
+    if (s.status == "failed" && last_written != step) {
+      writer->write(current_, c, t, step);
+      log.line("the state before the failing step is the last output step; excluded.csv and run.json say what happened");
     }
     s.outputs = writer->frames();
     write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);

@@ -100,6 +100,9 @@ TEST(DamBreak2D, TwoRunsAreIdentical) {
   };
   const Particles a = run(), b = run();
   ASSERT_EQ(a.size(), b.size());
+  // Mass is carried by particles of constant mass: exactly conserved while none is excluded.
+  EXPECT_EQ(a.count(kFluid), 25u * 50u);  // every generated fluid particle is still there
+
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.id[i], b.id[i]);
     ASSERT_EQ(a.pos[i].x, b.pos[i].x);

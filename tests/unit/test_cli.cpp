@@ -119,3 +119,23 @@ TEST(Cli, XmlReferenceIsUpToDate) {
 }
 
 }  // namespace
+
+namespace {
+
+// A run whose physics fails (a time step 100x the stable one) exits 1, says which particle failed and
+// where, and leaves run.json with status "failed" and the last good state as the last output step.
+TEST(Cli, PhysicsFailureExitsOneWithDiagnostic) {
+  const fs::path out = temp_path("fail");
+  fs::remove_all(out);
+  const Result r = shoal("run " + write_case("fail.xml", kGood) + " -o " + out.string() +
+                         " --set DtFixed=0.01 --set TimeMax=5");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
+  EXPECT_TRUE(r.err.find("particle") != std::string::npos) << r.err;
+  std::ifstream js(out / "run.json");
+  const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos) << json;
+  EXPECT_TRUE(fs::exists(out / "particles" / "step_0001.h5"));
+}
+
+}  // namespace

@@ -118,7 +118,7 @@ class CpuBackend final : public Backend {
 
   void upload(const Particles& p) override {
     pos_ = p.pos; vel_ = p.vel; rho_ = p.rho; type_ = p.type; id_ = p.id;
-    vel_prev_ = vel_; rho_prev_ = rho_;
+    pos_prev_ = pos_; vel_prev_ = vel_; rho_prev_ = rho_;
     ace_.assign(size(), Vec3f());
     drho_.assign(size(), 0);
     press_.assign(size(), 0);
@@ -186,6 +186,7 @@ class CpuBackend final : public Backend {
     for (long i = 0; i < n; ++i) {
       const integrate::FluidState prev{pos_[i], vel_prev_[i], rho_prev_[i]};
       const integrate::FluidState cur{pos_[i], vel_[i], rho_[i]};
+      pos_prev_[i] = pos_[i];
       vel_prev_[i] = vel_[i];
       rho_prev_[i] = rho_[i];
       const auto s = integrate::verlet(prev, cur, ace_[i], drho_[i], gravity_, rdt, euler);
@@ -201,13 +202,17 @@ class CpuBackend final : public Backend {
     const double lo = setup_.formulation.rho_out_min, hi = setup_.formulation.rho_out_max;
     const bool two_d = setup_.constants.dim == 2;
     const std::size_t n = size();
-    std::size_t removed = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3d& p = pos_[i];
       const Vec3f& v = vel_[i];
       const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(v.x) &&
                           std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(rho_[i]);
       if (!finite) return {true, id_[i], p, v, rho_[i]};
+    }
+    std::size_t removed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3d& p = pos_[i];
+      const Vec3f& v = vel_[i];
       if (type_[i] != kFluid) continue;
       const bool out_rho = rho_[i] < lo || rho_[i] > hi;
       const bool out_pos = p.x < domain_min_.x || p.x > domain_max_.x || p.z < domain_min_.z ||
@@ -223,6 +228,14 @@ class CpuBackend final : public Backend {
     return {};
   }
 
+  void rewind_last_step() override {
+    if (setup_.formulation.step == StepAlgorithm::Verlet) {
+      pos_ = pos_prev_; vel_ = vel_prev_; rho_ = rho_prev_;
+    } else if (!pos0_.empty()) {
+      pos_ = pos0_; vel_ = vel0_; rho_ = rho0_;
+    }
+  }
+
  private:
   static constexpr std::uint8_t kExcludedMark = 255;
 
@@ -234,6 +247,7 @@ class CpuBackend final : public Backend {
     permute(type_, order_, scratch_u8_);
     permute(id_, order_, scratch_u32_);
     if (setup_.formulation.step == StepAlgorithm::Verlet) {
+      permute(pos_prev_, order_, scratch_d3_);
       permute(vel_prev_, order_, scratch_f3_);
       permute(rho_prev_, order_, scratch_f_);
     } else if (predicted_) {
@@ -248,10 +262,10 @@ class CpuBackend final : public Backend {
     for (std::size_t i = 0; i < size(); ++i) {
       if (type_[i] == kExcludedMark) continue;
       pos_[j] = pos_[i]; vel_[j] = vel_[i]; rho_[j] = rho_[i]; type_[j] = type_[i]; id_[j] = id_[i];
-      vel_prev_[j] = vel_prev_[i]; rho_prev_[j] = rho_prev_[i];
+      pos_prev_[j] = pos_prev_[i]; vel_prev_[j] = vel_prev_[i]; rho_prev_[j] = rho_prev_[i];
       ++j;
     }
-    pos_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
+    pos_.resize(j); pos_prev_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
     ace_.resize(j); drho_.resize(j); press_.resize(j); inv_rho_.resize(j);
   }
 
@@ -261,7 +275,7 @@ class CpuBackend final : public Backend {
   Vec3f gravity_;
   ForceKernel forces_;
   CellList cells_;
-  std::vector<Vec3d> pos_, pos0_, scratch_d3_;
+  std::vector<Vec3d> pos_, pos0_, pos_prev_, scratch_d3_;
   std::vector<Vec3f> vel_, vel0_, vel_prev_, ace_, scratch_f3_;
   std::vector<real> rho_, rho0_, rho_prev_, drho_, press_, inv_rho_, scratch_f_;
   std::vector<std::uint8_t> type_, scratch_u8_;
