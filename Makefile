@@ -4,9 +4,10 @@ JOBS ?= $(shell nproc)
 CMAKE := .venv/bin/cmake
 CTEST := .venv/bin/ctest
 CMAKE_FLAGS ?=
-RUN_DIR ?= runs/DamBreak2D
+RUN_DIR ?= runs/PistonWaves
+RUN_TIME ?= 16
 
-.PHONY: setup configure build run test test-all bench docs clean
+.PHONY: setup configure build run run-dambreak test test-all bench docs clean
 
 setup:
 	@tools/setup.sh
@@ -19,10 +20,15 @@ configure: setup $(BUILD)/CMakeCache.txt
 build: configure
 	$(CMAKE) --build $(BUILD) -j $(JOBS)
 
-# The main job: until the waves issue lands this is the 2D dam break, compared with Koshizuka & Oka.
+# The main job: piston waves at dp = 0.03 (H/dp = 5) for 16 s (about 6 minutes on 2 cores), then the
+# gauges against second-order Stokes theory.
 run: build
-	$(BUILD)/shoal run cases/DamBreak2D.xml -o $(RUN_DIR)
-	.venv/bin/python3 tools/dambreak_front.py $(RUN_DIR)
+	$(BUILD)/shoal run cases/PistonWaves.xml -o $(RUN_DIR) --set TimeMax=$(RUN_TIME)
+	.venv/bin/python3 tools/waves.py $(RUN_DIR) --plot $(RUN_DIR)/waves.png
+
+run-dambreak: build
+	$(BUILD)/shoal run cases/DamBreak2D.xml -o runs/DamBreak2D
+	.venv/bin/python3 tools/dambreak_front.py runs/DamBreak2D --plot runs/DamBreak2D/front.png
 
 # Everything but the `slow` and `cuda` labels (what CI runs).
 test: build

@@ -4,7 +4,7 @@
      3 m high. Reference data: ../shared/validation/dambreak2d_surge_front_*.csv (front Z = x/a against
      T = t sqrt(2g/a), a = 1 m).
      Default dp = 0.02 m (5,000 fluid particles) so that it runs in about a minute on 2 cores;
-     --set dp=0.01 gives the peer's 20,000-particle resolution. Walls are 3 layers of DBC particles
+     option set dp=0.01 gives the peer's 20,000-particle resolution. Walls are 3 layers of DBC particles
      (support 2h = 2.83 dp needs them: with one layer particles leak through the wall). -->
 <case name="DamBreak2D" dim="2">
   <parameters>

@@ -21,8 +21,10 @@ shoal_test(test_unit_loader unit unit/test_loader.cpp)
 shoal_test(test_unit_generate unit unit/test_generate.cpp)
 shoal_test(test_unit_output unit unit/test_output.cpp)
 shoal_test(test_unit_cli unit unit/test_cli.cpp)
+shoal_test(test_unit_waves unit unit/test_waves.cpp)
 shoal_test(test_regression_still_water regression regression/test_still_water.cpp)
 shoal_test(test_regression_dam_break regression regression/test_dam_break.cpp)
+shoal_test(test_regression_piston_waves regression regression/test_piston_waves.cpp)
 
 # The output opens in a real reader (pyvista/VTK, offscreen): tools/check_xdmf.py.
 find_program(SHOAL_VENV_PYTHON NAMES python3 PATHS ${CMAKE_SOURCE_DIR}/.venv/bin NO_DEFAULT_PATH)

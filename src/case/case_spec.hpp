@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "case/parameters.hpp"
+#include "shoal/physics/damping.hpp"
+#include "shoal/physics/wavemaker.hpp"
 #include "shoal/core/vec.hpp"
 
 namespace shoal {
@@ -26,11 +28,55 @@ struct TankSpec {
   bool closed_top = false;
 };
 
+// A prescribed rigid motion of a block of boundary particles (displacement from the initial position).
+struct MotionSpec {
+  enum class Kind { Piston, Sinusoidal, TimeSeries };
+  std::string name;
+  SourceRef src;
+  Kind kind = Kind::Piston;
+  PistonWave piston;                 // Piston: regular waves along `direction`
+  Vec3d direction{1, 0, 0};
+  Vec3d amplitude;                   // Sinusoidal: x(t) = amplitude sin(2 pi frequency (t - start) + phase)
+  double frequency = 0, phase = 0, start = 0;
+  std::vector<double> times;         // TimeSeries: displacements at times, linear in between
+  std::vector<Vec3d> displacements;
+};
+
+struct SolidSpec {  // a box filled with boundary particles, fixed or moved by motions[motion]
+  BoxSpec box;
+  int motion = -1;
+};
+
+// 2D: a straight wall from `from` to `to` (a beach or a sloping bottom), `layers` deep below it;
+// fluid under it is not created.
+struct SlopeSpec {
+  Vec3d from, to;
+  int layers = 3;
+  SourceRef src;
+};
+
 struct GeometrySpec {
   BoxSpec domain;                  // particles leaving it are excluded
   std::vector<BoxSpec> fluid;      // filled with fluid on the lattice
   std::vector<TankSpec> tanks;     // walls
-  std::vector<BoxSpec> solids;     // solid boxes filled with fixed boundary particles
+  std::vector<SolidSpec> solids;   // solid boxes filled with boundary particles
+  std::vector<SlopeSpec> slopes;   // sloping walls (2D)
+};
+
+struct GaugeSpec {
+  enum class Kind { Elevation, Velocity, Pressure, MaxZ };
+  Kind kind = Kind::Elevation;
+  std::string name;
+  SourceRef src;
+  Vec3d point;                  // Velocity, Pressure: the point; Elevation, MaxZ: x (and y) of the line
+  double zmin = 0, zmax = 0, dz = 0;  // Elevation: the vertical line sampled every dz
+  double threshold = 0;         // Elevation: kernel-sum threshold of "water" (0 = 0.4 in 2D, 0.5 in 3D)
+  double distlimit = 0;         // MaxZ: horizontal distance from the line
+};
+
+struct GaugeSet {
+  double interval = 0;  // s between samples (0 = every step)
+  std::vector<GaugeSpec> gauges;
 };
 
 struct CaseSpec {
@@ -39,6 +85,9 @@ struct CaseSpec {
   int dim = 2;       // 2: x-z plane, 3
   ParameterSet params;
   GeometrySpec geometry;
+  std::vector<MotionSpec> motions;
+  std::vector<DampingZone> damping;
+  GaugeSet gauges;
 };
 
 }  // namespace shoal

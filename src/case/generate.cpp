@@ -92,10 +92,11 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
     }
     return top;
   };
-  const auto add_bound = [&](const Vec3d& p) {
+  const auto add_bound = [&](const Vec3d& p, int motion) {
     const auto key = std::make_tuple(lat.index(p.x), dim == 2 ? 0L : lat.index(p.y), lat.index(p.z));  // quarter-dp bins
     if (!taken.insert(key).second) return;
-    parts.push(p, Vec3f(), real(density_at(p, wall_surface(p))), kFixedBound, std::uint32_t(parts.size()));
+    parts.push(p, Vec3f(), real(density_at(p, wall_surface(p))), motion >= 0 ? kMovingBound : kFixedBound,
+               std::uint32_t(parts.size()), std::uint8_t(motion + 1));
   };
 
   std::vector<WallShell> shells;
@@ -104,17 +105,35 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
     shells.push_back(s);
     const size_t before = parts.size();
     for_each_point(s.outer.min, s.outer.max, dp, dim, [&](const Vec3d& p) {
-      if (!inside(p, s.inner, dim)) add_bound(p);
+      if (!inside(p, s.inner, dim)) add_bound(p, -1);
     });
     if (parts.size() == before)
       throw CaseError(spec.file, t.interior.src.line, "<tank>", "makes no boundary particles", "check min/max and dp");
   }
-  for (const auto& b : geo.solids) {
+  for (const auto& sol : geo.solids) {
+    const BoxSpec& b = sol.box;
     const size_t before = parts.size();
-    for_each_point(b.min, b.max, dp, dim, add_bound);
+    for_each_point(b.min, b.max, dp, dim, [&](const Vec3d& p) { add_bound(p, sol.motion); });
     if (parts.size() == before)
       throw CaseError(spec.file, b.src.line, "<solid>", "makes no particles: it is thinner than dp = " +
                       std::to_string(dp), "make it at least dp thick on every axis");
+  }
+  // Slopes (2D): particles every dp along the segment, `layers` rows offset below it by (k + 1/2) dp.
+  const auto below_slope = [&](const Vec3d& p) {
+    for (const auto& sl : geo.slopes) {
+      if (p.x < sl.from.x || p.x > sl.to.x) continue;
+      const double z = sl.from.z + (sl.to.z - sl.from.z) * (p.x - sl.from.x) / (sl.to.x - sl.from.x);
+      if (p.z < z + 0.5 * dp) return true;
+    }
+    return false;
+  };
+  for (const auto& sl : geo.slopes) {
+    const Vec3d d = sl.to - sl.from;
+    const double len = norm(d);
+    const Vec3d t = d * (1.0 / len), n(t.z, 0, -t.x);  // n points below the slope
+    const long count = lattice_count(len, dp);
+    for (int k = 0; k < sl.layers; ++k)
+      for (long i = 0; i < count; ++i) add_bound(sl.from + t * ((i + 0.5) * dp) + n * ((k + 0.5) * dp), -1);
   }
 
   for (const auto& f : geo.fluid) {
@@ -122,7 +141,8 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
       throw CaseError(spec.file, f.src.line, "<fluid>", "the box lies outside <domain>", "enlarge the domain");
     const size_t before = parts.size();
     for_each_point(f.min, f.max, dp, dim, [&](const Vec3d& p) {
-      for (const auto& s : geo.solids) if (inside(p, s, dim)) return;
+      for (const auto& s : geo.solids) if (inside(p, s.box, dim)) return;
+      if (below_slope(p)) return;
       for (const auto& s : shells) if (s.contains(p, dim)) return;
       if (!inside(p, geo.domain, dim)) return;
       parts.push(p, Vec3f(), real(density_at(p, f.max.z)), kFluid, std::uint32_t(parts.size()));
@@ -147,7 +167,8 @@ double estimate_particle_count(const CaseSpec& spec, double dp) {
   };
   double n = 0;
   for (const auto& f : spec.geometry.fluid) n += count(f.min, f.max);
-  for (const auto& s : spec.geometry.solids) n += count(s.min, s.max);
+  for (const auto& s : spec.geometry.solids) n += count(s.box.min, s.box.max);
+  for (const auto& s : spec.geometry.slopes) n += s.layers * norm(s.to - s.from) / dp;
   for (const auto& t : spec.geometry.tanks) {
     const double w = t.layers * dp;
     const Vec3d grow(w, dim == 3 ? w : 0.0, w);

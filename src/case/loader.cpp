@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,6 +19,7 @@ using tinyxml2::XMLElement;
 struct Reader {
   std::string file;
   int dim = 2;
+  std::vector<MotionSpec> motions;
 
   [[noreturn]] void fail(const XMLElement* e, const std::string& msg, const std::string& hint = "") const {
     throw CaseError(file, e ? e->GetLineNum() : 0, e ? "<" + std::string(e->Name()) + ">" : "", msg, hint);
@@ -100,6 +103,159 @@ struct Reader {
     return x;
   }
 
+  double number(const XMLElement* e, const char* attr, double def, double lo, double hi, bool required = false) const {
+    const char* v = e->Attribute(attr);
+    if (!v) {
+      if (required) fail(e, std::string("missing attribute '") + attr + "'");
+      return def;
+    }
+    char* end = nullptr;
+    const double x = std::strtod(v, &end);
+    if (end == v || *end != '\0' || !std::isfinite(x))
+      fail(e, std::string("attribute '") + attr + "': '" + v + "' is not a number");
+    if (x < lo || x > hi) {
+      std::ostringstream os;
+      os << "attribute '" << attr << "': " << v << " is out of range [" << lo << ", " << hi << "]";
+      fail(e, os.str());
+    }
+    return x;
+  }
+
+  std::string name_of(const XMLElement* e, const std::vector<std::string>& taken) const {
+    const std::string n = required(e, "name");
+    for (char ch : n)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        fail(e, "attribute 'name': '" + n + "' may only hold letters, digits, '_', '-' and '.'", "it names a file");
+    for (const auto& t : taken)
+      if (t == n) fail(e, "the name '" + n + "' is used twice");
+    return n;
+  }
+
+  void read_motions(const XMLElement* e) {
+    check_attributes(e, {});
+    check_children(e, {"piston", "sinusoidal", "timeseries"});
+    std::vector<std::string> names;
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      MotionSpec m;
+      m.name = name_of(c, names);
+      names.push_back(m.name);
+      m.src = {file, c->GetLineNum()};
+      const std::string kind = c->Name();
+      if (kind == "piston") {
+        check_attributes(c, {"name", "height", "period", "depth", "order", "phase", "start", "duration", "ramp",
+                             "gain", "direction", "gravity", "comment"});
+        m.kind = MotionSpec::Kind::Piston;
+        PistonWave& w = m.piston;
+        w.height = number(c, "height", 0, 1e-6, 100, true);
+        w.period = number(c, "period", 0, 1e-3, 1e4, true);
+        w.depth = number(c, "depth", 0, 1e-4, 1e4, true);
+        w.order = integer(c, "order", 2, 1, 2);
+        w.phase = number(c, "phase", 0, -100, 100) * kPi;  // given in units of pi
+        w.start = number(c, "start", 0, 0, 1e7);
+        w.duration = number(c, "duration", 0, 0, 1e7);
+        w.ramp_periods = number(c, "ramp", 0, 0, 1e4);
+        w.gain = number(c, "gain", 1, 0, 100);
+        w.gravity = number(c, "gravity", 9.81, 0.01, 1e3);
+        if (c->Attribute("direction")) m.direction = point(c, "direction");
+        const double len = norm(m.direction);
+        if (len == 0) fail(c, "attribute 'direction' must not be zero");
+        m.direction = m.direction * (1.0 / len);
+        w.derive();
+      } else if (kind == "sinusoidal") {
+        check_attributes(c, {"name", "amplitude", "frequency", "phase", "start", "comment"});
+        m.kind = MotionSpec::Kind::Sinusoidal;
+        m.amplitude = point(c, "amplitude");
+        m.frequency = number(c, "frequency", 0, 0, 1e4, true);
+        m.phase = number(c, "phase", 0, -100, 100) * kPi;
+        m.start = number(c, "start", 0, 0, 1e7);
+      } else {
+        check_attributes(c, {"name", "file", "comment"});
+        m.kind = MotionSpec::Kind::TimeSeries;
+        read_time_series(c, m);
+      }
+      motions.push_back(m);
+    }
+  }
+
+  // CSV: a header row, then time_s, x_m, y_m, z_m (displacement from the initial position).
+  void read_time_series(const XMLElement* c, MotionSpec& m) const {
+    std::string path = required(c, "file");
+    if (!path.empty() && path[0] != '/') {
+      const auto slash = file.find_last_of('/');
+      if (slash != std::string::npos) path = file.substr(0, slash + 1) + path;
+    }
+    std::ifstream in(path);
+    if (!in) fail(c, "cannot read the motion file '" + path + "'", "the path is relative to the case file");
+    std::string line;
+    int row = 0;
+    while (std::getline(in, line)) {
+      ++row;
+      if (line.empty() || line[0] == '#' || row == 1) continue;
+      std::replace(line.begin(), line.end(), ',', ' ');
+      std::istringstream is(line);
+      double t, x, y, z;
+      if (!(is >> t >> x >> y >> z))
+        throw CaseError(path, row, "", "expected four numbers: time_s, x_m, y_m, z_m", "referenced by " + file);
+      if (!m.times.empty() && t <= m.times.back())
+        throw CaseError(path, row, "", "times must increase", "referenced by " + file);
+      m.times.push_back(t);
+      m.displacements.emplace_back(x, y, z);
+    }
+    if (m.times.size() < 2) fail(c, "the motion file '" + path + "' needs at least two rows of data");
+  }
+
+  void read_damping(const XMLElement* e, std::vector<DampingZone>& zones) const {
+    check_attributes(e, {});
+    check_children(e, {"zone"});
+    for (auto* z = e->FirstChildElement("zone"); z; z = z->NextSiblingElement("zone")) {
+      check_attributes(z, {"limitmin", "limitmax", "overlimit", "redumax", "factor", "comment"});
+      DampingZone d;
+      d.origin = point(z, "limitmin");
+      const Vec3d to = point(z, "limitmax");
+      d.length = norm(to - d.origin);
+      if (d.length <= 0) fail(z, "limitmax must differ from limitmin");
+      d.normal = (to - d.origin) * (1.0 / d.length);
+      d.overlimit = number(z, "overlimit", 0, 0, 1e6);
+      d.redumax = number(z, "redumax", 10, 0, 1e6);
+      if (z->Attribute("factor")) d.factor = point(z, "factor");
+      zones.push_back(d);
+    }
+  }
+
+  void read_gauges(const XMLElement* e, GaugeSet& set) const {
+    check_attributes(e, {"interval", "comment"});
+    check_children(e, {"elevation", "velocity", "pressure", "maxz"});
+    set.interval = number(e, "interval", 0, 0, 1e6, true);
+    std::vector<std::string> names;
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      GaugeSpec g;
+      g.name = name_of(c, names);
+      names.push_back(g.name);
+      g.src = {file, c->GetLineNum()};
+      const std::string kind = c->Name();
+      if (kind == "elevation") {
+        check_attributes(c, {"name", "x", "y", "zmin", "zmax", "dz", "threshold", "comment"});
+        g.kind = GaugeSpec::Kind::Elevation;
+        g.point = Vec3d(number(c, "x", 0, -1e7, 1e7, true), dim == 3 ? number(c, "y", 0, -1e7, 1e7, true) : 0.0, 0);
+        g.zmin = number(c, "zmin", 0, -1e7, 1e7, true);
+        g.zmax = number(c, "zmax", 0, -1e7, 1e7, true);
+        if (g.zmax <= g.zmin) fail(c, "zmax must be above zmin");
+        g.dz = number(c, "dz", 0, 0, 1e3);
+        g.threshold = number(c, "threshold", 0, 0, 1);
+      } else if (kind == "velocity" || kind == "pressure") {
+        check_attributes(c, {"name", "point", "comment"});
+        g.kind = kind == "velocity" ? GaugeSpec::Kind::Velocity : GaugeSpec::Kind::Pressure;
+        g.point = point(c, "point");
+      } else {
+        check_attributes(c, {"name", "x", "y", "distlimit", "comment"});
+        g.kind = GaugeSpec::Kind::MaxZ;
+        g.point = Vec3d(number(c, "x", 0, -1e7, 1e7, true), dim == 3 ? number(c, "y", 0, -1e7, 1e7, true) : 0.0, 0);
+        g.distlimit = number(c, "distlimit", 0, 0, 1e3);
+      }
+      set.gauges.push_back(g);
+    }
+  }
+
   void parameters(const XMLElement* e, ParameterSet& params) const {
     check_attributes(e, {});
     check_children(e, {"parameter"});
@@ -113,9 +269,9 @@ struct Reader {
     }
   }
 
-  void geometry(const XMLElement* e, GeometrySpec& g) const {
+  void geometry(const XMLElement* e, GeometrySpec& g) const {  // after read_motions
     check_attributes(e, {});
-    check_children(e, {"domain", "fluid", "tank", "solid"});
+    check_children(e, {"domain", "fluid", "tank", "solid", "slope"});
     const XMLElement* domain = e->FirstChildElement("domain");
     if (!domain) fail(e, "missing <domain min=\"...\" max=\"...\"/>", "the box particles may not leave");
     if (domain->NextSiblingElement("domain")) fail(domain->NextSiblingElement("domain"), "only one <domain> allowed");
@@ -127,8 +283,31 @@ struct Reader {
         check_attributes(c, {"min", "max", "comment"});
         g.fluid.push_back(box(c));
       } else if (n == "solid") {
-        check_attributes(c, {"min", "max", "comment"});
-        g.solids.push_back(box(c));
+        check_attributes(c, {"min", "max", "motion", "comment"});
+        SolidSpec sol;
+        sol.box = box(c);
+        if (const char* m = c->Attribute("motion")) {
+          for (std::size_t i = 0; i < motions.size(); ++i)
+            if (motions[i].name == m) sol.motion = int(i);
+          if (sol.motion < 0) {
+            std::vector<std::string> names;
+            for (const auto& mm : motions) names.push_back(mm.name);
+            const std::string guess = suggest_key(m, names);
+            fail(c, std::string("attribute 'motion': no motion named '") + m + "' in <motions>",
+                 guess.empty() ? "define it in <motions> before <geometry>" : "did you mean '" + guess + "'?");
+          }
+        }
+        g.solids.push_back(sol);
+      } else if (n == "slope") {
+        check_attributes(c, {"from", "to", "layers", "comment"});
+        if (dim != 2) fail(c, "<slope> is 2D only");
+        SlopeSpec sl;
+        sl.from = point(c, "from");
+        sl.to = point(c, "to");
+        sl.layers = integer(c, "layers", 3, 1, 20);
+        sl.src = {file, c->GetLineNum()};
+        if (sl.to.x <= sl.from.x) fail(c, "'to' must lie at larger x than 'from'");
+        g.slopes.push_back(sl);
       } else if (n == "tank") {
         check_attributes(c, {"min", "max", "layers", "top", "comment"});
         TankSpec t;
@@ -146,12 +325,13 @@ struct Reader {
 
 CaseSpec parse(tinyxml2::XMLDocument& doc, const std::string& file,
                const std::vector<std::pair<std::string, std::string>>& overrides) {
-  Reader r{file, 2};
+  Reader r;
+  r.file = file;
   const XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "case")
     throw CaseError(file, root ? root->GetLineNum() : 0, "", "the root element must be <case>");
   r.check_attributes(root, {"name", "dim", "comment"});
-  r.check_children(root, {"parameters", "geometry"});
+  r.check_children(root, {"parameters", "motions", "geometry", "damping", "gauges"});
   CaseSpec spec;
   spec.file = file;
   spec.name = root->Attribute("name") ? root->Attribute("name") : "case";
@@ -165,9 +345,16 @@ CaseSpec parse(tinyxml2::XMLDocument& doc, const std::string& file,
   for (const auto& [key, value] : overrides) spec.params.set(key, value, "--set " + key, 0);
   spec.params.fill_defaults(file);
 
+  if (const XMLElement* m = root->FirstChildElement("motions")) r.read_motions(m);
   const XMLElement* geometry = root->FirstChildElement("geometry");
   if (!geometry) r.fail(root, "missing <geometry>");
   r.geometry(geometry, spec.geometry);
+  spec.motions = r.motions;
+  if (const XMLElement* d = root->FirstChildElement("damping")) r.read_damping(d, spec.damping);
+  if (const XMLElement* g = root->FirstChildElement("gauges")) r.read_gauges(g, spec.gauges);
+  for (const char* once : {"parameters", "motions", "geometry", "damping", "gauges"})
+    if (const XMLElement* first = root->FirstChildElement(once))
+      if (first->NextSiblingElement(once)) r.fail(first->NextSiblingElement(once), std::string("only one <") + once + "> allowed");
   return spec;
 }
 

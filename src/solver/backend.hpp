@@ -53,6 +53,11 @@ class Backend {
   // Removes fluid particles whose density left the allowed range or that left the domain, appending
   // them to `excluded`; reports the first particle with a non-finite state (and removes nothing then).
   virtual InvalidParticle exclude_invalid(double time, long step, std::vector<ExcludedParticle>& excluded) = 0;
+  // Moving boundaries: particle of body b (1-based) goes to its initial position + displacement[b-1],
+  // with velocity[b-1].
+  virtual void move_bodies(const std::vector<Vec3d>& displacement, const std::vector<Vec3d>& velocity) = 0;
+  // Damping zones of the setup, applied to fluid velocities once per step.
+  virtual void apply_damping(double dt) = 0;
   // Puts back the state from before the last step (after a failure, so that it can be written).
   virtual void rewind_last_step() = 0;
 };

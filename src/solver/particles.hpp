@@ -18,10 +18,11 @@ struct Particles {
   std::vector<real> rho;
   std::vector<std::uint8_t> type;
   std::vector<std::uint32_t> id;
+  std::vector<std::uint8_t> body;  // moving boundaries: 1 + index of their motion; 0 otherwise
 
   std::size_t size() const { return pos.size(); }
-  void push(const Vec3d& p, const Vec3f& v, real density, std::uint8_t t, std::uint32_t i) {
-    pos.push_back(p); vel.push_back(v); rho.push_back(density); type.push_back(t); id.push_back(i);
+  void push(const Vec3d& p, const Vec3f& v, real density, std::uint8_t t, std::uint32_t i, std::uint8_t b = 0) {
+    pos.push_back(p); vel.push_back(v); rho.push_back(density); type.push_back(t); id.push_back(i); body.push_back(b);
   }
   std::size_t count(std::uint8_t t) const {
     std::size_t n = 0;

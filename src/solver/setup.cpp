@@ -75,6 +75,7 @@ SimulationSetup make_setup(const CaseSpec& spec) {
     fail("Visco", "a laminar viscosity of " + std::to_string(f.visco_value) + " m^2/s is implausible",
          "Visco is the kinematic viscosity nu for laminar viscosity (water: 1e-6)");
 
+  s.damping = spec.damping;
   RunSettings& r = s.run;
   r.time_max = p.number("TimeMax");
   r.time_out = p.number("TimeOut");

@@ -2,6 +2,8 @@
 #pragma once
 #include <string>
 
+#include <vector>
+
 #include "case/case_spec.hpp"
 #include "shoal/core/vec.hpp"
 
@@ -45,6 +47,7 @@ struct SimulationSetup {
   Constants constants;
   Formulation formulation;
   RunSettings run;
+  std::vector<DampingZone> damping;
 };
 
 SimulationSetup make_setup(const CaseSpec& spec);

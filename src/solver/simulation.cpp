@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "case/generate.hpp"
+#include "measure/gauges.hpp"
+#include "solver/motion.hpp"
 #include "output/log.hpp"
 #include "output/particle_writer.hpp"
 #include "output/run_report.hpp"
@@ -106,6 +108,25 @@ RunSummary Simulation::run(const RunOptions& opt) {
   log.line("backend: " + backend_->name());
 
   long last_written = -1;
+  GaugeRecorder gauges(spec_.gauges, c, files ? opt.out_dir : "");
+  std::vector<Vec3d> body_disp(spec_.motions.size()), body_vel(spec_.motions.size());
+  const auto move_bodies = [&](double t) {
+    if (spec_.motions.empty()) return;
+    for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
+      const BodyState st = evaluate_motion(spec_.motions[b], t);
+      body_disp[b] = st.displacement;
+      body_vel[b] = st.velocity;
+    }
+    backend_->move_bodies(body_disp, body_vel);
+  };
+  const auto sample_gauges = [&](double t) {
+    if (!gauges.due(t)) return;
+    backend_->download(current_);
+    gauges.sample(t, current_);
+  };
+  for (const auto& m : spec_.motions)
+    for (const auto& w : motion_warnings(m)) log.line(w);
+
   const auto write_outputs = [&](double t, long step) {
     if (!files && !opt.output_without_files) return;
     last_written = step;
@@ -131,7 +152,9 @@ RunSummary Simulation::run(const RunOptions& opt) {
   double next_out = rs.time_out;
   double dt_next = f.dt_fixed > 0 ? f.dt_fixed : f.dt_ini;
   int verlet_counter = 0;
+  move_bodies(0);
   write_outputs(0, 0);
+  sample_gauges(0);
   try {
     while (t < rs.time_max * (1 - 1e-12)) {
       if (opt.max_steps >= 0 && step >= opt.max_steps) break;
@@ -150,6 +173,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
         if (euler) verlet_counter = 0;
         backend_->verlet_step(dt, euler);
       }
+      backend_->apply_damping(dt);
       t += dt;
       ++step;
       s.dt_min = std::min(s.dt_min, dt);
@@ -177,6 +201,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
       }
       if (backend_->size() == initial_.size() - s.fluid_initial)
         throw PhysicsError("every fluid particle has been excluded");
+      sample_gauges(t);
+      move_bodies(t);
       if (t >= next_out * (1 - 1e-12)) {
         write_outputs(t, step);
         while (next_out <= t * (1 + 1e-12)) next_out += rs.time_out;

@@ -11,4 +11,5 @@
 namespace shoal {
 // Pair arithmetic is single precision (as on the GPU); positions are double on the host.
 using real = float;
+constexpr double kPi = 3.14159265358979323846;
 }  // namespace shoal

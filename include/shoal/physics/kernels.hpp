@@ -18,8 +18,6 @@
 
 namespace shoal {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct WendlandC2 {
   static constexpr bool has_tensile_correction = false;
   real h = 0, inv_h = 0, alpha = 0, grad_coef = 0;

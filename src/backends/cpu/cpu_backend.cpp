@@ -118,6 +118,10 @@ class CpuBackend final : public Backend {
 
   void upload(const Particles& p) override {
     pos_ = p.pos; vel_ = p.vel; rho_ = p.rho; type_ = p.type; id_ = p.id;
+    has_bodies_ = false;
+    for (auto b : p.body) has_bodies_ = has_bodies_ || b != 0;
+    if (has_bodies_) { body_ = p.body; origin_ = p.pos; }
+    else { body_.clear(); origin_.clear(); }
     pos_prev_ = pos_; vel_prev_ = vel_; rho_prev_ = rho_;
     ace_.assign(size(), Vec3f());
     drho_.assign(size(), 0);
@@ -126,6 +130,8 @@ class CpuBackend final : public Backend {
   }
   void download(Particles& p) const override {
     p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
+    if (has_bodies_) p.body = body_;
+    else p.body.assign(size(), 0);
   }
   std::size_t size() const override { return pos_.size(); }
   std::size_t memory_bytes() const override {
@@ -228,6 +234,28 @@ class CpuBackend final : public Backend {
     return {};
   }
 
+  void move_bodies(const std::vector<Vec3d>& displacement, const std::vector<Vec3d>& velocity) override {
+    if (!has_bodies_) return;
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      const int b = body_[i];
+      if (b == 0) continue;
+      pos_[i] = origin_[i] + displacement[b - 1];
+      vel_[i] = Vec3f(velocity[b - 1]);
+    }
+  }
+
+  void apply_damping(double dt) override {
+    if (setup_.damping.empty()) return;
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] != kFluid) continue;
+      for (const auto& zone : setup_.damping) vel_[i] = zone.damp(pos_[i], vel_[i], dt);
+    }
+  }
+
   void rewind_last_step() override {
     if (setup_.formulation.step == StepAlgorithm::Verlet) {
       pos_ = pos_prev_; vel_ = vel_prev_; rho_ = rho_prev_;
@@ -246,6 +274,10 @@ class CpuBackend final : public Backend {
     permute(rho_, order_, scratch_f_);
     permute(type_, order_, scratch_u8_);
     permute(id_, order_, scratch_u32_);
+    if (has_bodies_) {
+      permute(body_, order_, scratch_u8_);
+      permute(origin_, order_, scratch_d3_);
+    }
     if (setup_.formulation.step == StepAlgorithm::Verlet) {
       permute(pos_prev_, order_, scratch_d3_);
       permute(vel_prev_, order_, scratch_f3_);
@@ -263,8 +295,10 @@ class CpuBackend final : public Backend {
       if (type_[i] == kExcludedMark) continue;
       pos_[j] = pos_[i]; vel_[j] = vel_[i]; rho_[j] = rho_[i]; type_[j] = type_[i]; id_[j] = id_[i];
       pos_prev_[j] = pos_prev_[i]; vel_prev_[j] = vel_prev_[i]; rho_prev_[j] = rho_prev_[i];
+      if (has_bodies_) { body_[j] = body_[i]; origin_[j] = origin_[i]; }
       ++j;
     }
+    if (has_bodies_) { body_.resize(j); origin_.resize(j); }
     pos_.resize(j); pos_prev_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
     ace_.resize(j); drho_.resize(j); press_.resize(j); inv_rho_.resize(j);
   }
@@ -275,12 +309,13 @@ class CpuBackend final : public Backend {
   Vec3f gravity_;
   ForceKernel forces_;
   CellList cells_;
-  std::vector<Vec3d> pos_, pos0_, pos_prev_, scratch_d3_;
+  std::vector<Vec3d> pos_, pos0_, pos_prev_, origin_, scratch_d3_;
   std::vector<Vec3f> vel_, vel0_, vel_prev_, ace_, scratch_f3_;
   std::vector<real> rho_, rho0_, rho_prev_, drho_, press_, inv_rho_, scratch_f_;
-  std::vector<std::uint8_t> type_, scratch_u8_;
+  std::vector<std::uint8_t> type_, body_, scratch_u8_;
   std::vector<std::uint32_t> id_, order_, scratch_u32_;
   bool predicted_ = false;
+  bool has_bodies_ = false;
 };
 
 }  // namespace

@@ -1,0 +1,104 @@
+// Piston wavemaker for regular waves.
+//   Dispersion:  omega^2 = g k tanh(k d)   (solved by Newton on the host)
+//   Biesel (1951) transfer function:  H/S0 = m1 = 2 sinh^2(kd) / (sinh(kd) cosh(kd) + kd)
+//   First order:   X1(t) = (S0/2) sin(omega t + phi)
+//   Second order (Madsen 1971, J. Geophys. Res. 76:8672), which cancels the spurious free second harmonic:
+//                  X2(t) = A2 sin(2 omega t + 2 phi),  A2 = H^2/(32 d) [3 cosh(kd)/sinh^3(kd) - 2/m1]
+//   Stokes second-order target elevation (Dean & Dalrymple 1991):
+//                  eta = (H/2) cos(theta) + (k H^2/16) cosh(kd)(2 + cosh 2kd)/sinh^3(kd) cos(2 theta),
+//                  theta = k x - omega t + phi'
+//   Ramp (ours; DualSPHysics' is inside a closed library): the motion is multiplied by
+//     r(tau) = tau^3 (10 - 15 tau + 6 tau^2),  tau = (t - start)/(ramp T) in [0, 1]
+//   (the quintic "smoothstep": r, r' and r'' are continuous, so the paddle starts with zero velocity and
+//   zero acceleration and no impulsive pressure wave is sent into the tank).
+// Madsen's validity limit: H L^2 / d^3 < 8 pi^2 / 3 (a warning outside).
+// XML: <motion name=".."><piston height period depth order phase start duration ramp gain direction/></motion>
+#pragma once
+#include <cmath>
+
+#include "shoal/core/hd.hpp"
+#include "shoal/core/vec.hpp"
+
+namespace shoal {
+
+struct PistonWave {
+  double height = 0, period = 1, depth = 1, phase = 0, start = 0, duration = 0, ramp_periods = 0, gain = 1;
+  int order = 2;
+  double gravity = 9.81;
+  // derived
+  double omega = 0, k = 0, m1 = 0, stroke = 0, a2 = 0;
+
+  // Newton on omega^2 = g k tanh(k d), from the deep-water guess.
+  static double wavenumber(double omega, double depth, double g) {
+    double k = omega * omega / g;
+    if (k * depth < 1) k = omega / std::sqrt(g * depth);
+    for (int i = 0; i < 50; ++i) {
+      const double t = std::tanh(k * depth);
+      const double f = g * k * t - omega * omega;
+      const double df = g * t + g * k * depth * (1 - t * t);
+      const double dk = f / df;
+      k -= dk;
+      if (std::abs(dk) < 1e-15 * k) break;
+    }
+    return k;
+  }
+
+  void derive() {
+    omega = 2 * kPi / period;
+    k = wavenumber(omega, depth, gravity);
+    const double kd = k * depth, s = std::sinh(kd), c = std::cosh(kd);
+    m1 = 2 * s * s / (s * c + kd);
+    stroke = gain * height / m1;
+    a2 = order >= 2 ? gain * height * height / (32 * depth) * (3 * c / (s * s * s) - 2 / m1) : 0.0;
+  }
+  double wavelength() const { return 2 * kPi / k; }
+  double ursell() const { const double L = wavelength(); return height * L * L / (depth * depth * depth); }
+  bool within_madsen_limit() const { return ursell() < 8 * kPi * kPi / 3; }
+
+
+  // Ramp factor and its time derivative.
+  SHOAL_HD void ramp(double t, double& r, double& dr) const {
+    const double tr = ramp_periods * period;
+    if (tr <= 0) { r = 1; dr = 0; return; }
+    const double tau = (t - start) / tr;
+    if (tau <= 0) { r = 0; dr = 0; return; }
+    if (tau >= 1) { r = 1; dr = 0; return; }
+    r = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+    dr = 30 * tau * tau * (1 - tau) * (1 - tau) / tr;
+  }
+
+  // Paddle displacement (m, along the piston direction) and velocity (m/s) at time t.
+  SHOAL_HD void motion(double t, double& x, double& v) const {
+    if (t <= start || (duration > 0 && t > start + duration)) {
+      const double te = duration > 0 && t > start + duration ? start + duration : start;
+      x = te > start ? raw_displacement(te) : 0.0;
+      v = 0;
+      return;
+    }
+    double r, dr;
+    ramp(t, r, dr);
+    const double tt = t - start;
+    const double th = omega * tt + phase;
+    const double x0 = 0.5 * stroke * std::sin(th) + a2 * std::sin(2 * th);
+    const double v0 = 0.5 * stroke * omega * std::cos(th) + 2 * omega * a2 * std::cos(2 * th);
+    x = r * x0;
+    v = dr * x0 + r * v0;
+  }
+  SHOAL_HD double raw_displacement(double t) const {
+    double x, v;
+    PistonWave copy = *this;
+    copy.duration = 0;
+    copy.motion(t, x, v);
+    return x;
+  }
+
+  // Second-order Stokes elevation at distance x from the mean paddle position (no ramp).
+  double stokes2_eta(double x, double t) const {
+    const double kd = k * depth, s = std::sinh(kd);
+    const double th = k * x - omega * (t - start) - phase;
+    return 0.5 * height * std::cos(th) +
+           k * height * height / 16 * std::cosh(kd) * (2 + std::cosh(2 * kd)) / (s * s * s) * std::cos(2 * th);
+  }
+};
+
+}  // namespace shoal

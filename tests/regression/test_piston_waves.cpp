@@ -1,0 +1,121 @@
+// cases/PistonWaves.xml (H = 0.15 m, T = 2 s, d = 0.66 m, second order) at its default dp = 0.03 (H/dp = 5)
+// for 14 s, checked two ways:
+//  1. Against theory (../shared/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing
+//     height at x = 6.5 m over the waves after the ramp and the arrival of the wave train (t >= 7.6 s)
+//     within 10 % of H. Why 10 %: at 5 particles per wave height WCSPH loses height to numerical
+//     dissipation (we measure -7 %; DualSPHysics 5.4 loses 10.6 % on this set-up at this resolution,
+//     ../shared/reference/performance-anchors.md); the 5 % target belongs to H/dp = 10 (docs/validation.md).
+//     The period within 2 % (the piston's period is exact; the gauge's zero crossings are sampled at 0.02 s).
+//  2. Against reference gauges: every gauge CSV equals tests/reference/PistonWaves/<gauge>.csv to 1e-3 (m or
+//     m/s), so that any change in the physics shows up. The run is deterministic (gather loops, no atomics),
+//     so on one machine the difference is zero; the tolerance only absorbs libm differences between
+//     machines. To regenerate after an intended change (say why in the commit):
+//         SHOAL_REGENERATE_REFERENCE=1 build/tests/test_regression_piston_waves
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "case/loader.hpp"
+#include "solver/simulation.hpp"
+
+namespace shoal {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::vector<double>> read_csv(const fs::path& p, std::string* header = nullptr) {
+  std::ifstream in(p);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  if (!std::getline(in, line)) return rows;
+  if (header) *header = line;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> r;
+    std::string tok;
+    while (std::getline(ss, tok, ',')) r.push_back(std::strtod(tok.c_str(), nullptr));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+class PistonWaves : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("shoal_piston_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml",
+                             {{"TimeMax", "14"}, {"TimeOut", "7"}}));
+    RunOptions opt;
+    opt.out_dir = dir_.string();
+    opt.quiet = true;
+    summary_ = sim.run(opt);
+  }
+  static fs::path dir_;
+  static RunSummary summary_;
+};
+fs::path PistonWaves::dir_;
+RunSummary PistonWaves::summary_;
+
+TEST_F(PistonWaves, HeightAtSixAndAHalfMetresMatchesTheory) {
+  ASSERT_EQ(summary_.status, "finished") << summary_.message;
+  EXPECT_EQ(summary_.fluid_final, summary_.fluid_initial);
+  const auto rows = read_csv(dir_ / "gauges" / "eta_x6.5.csv");
+  ASSERT_GT(rows.size(), 600u);
+  const double z0 = rows.front()[1];  // the gauge is zeroed on still water
+  std::vector<double> ups;
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    const double t = rows[i][0], e0 = rows[i][1] - z0, e1 = rows[i + 1][1] - z0;
+    if (t >= 7.6 && e0 < 0 && e1 >= 0) ups.push_back(t + (rows[i + 1][0] - t) * (-e0) / (e1 - e0));
+  }
+  ASSERT_GE(ups.size(), 3u);
+  double h_sum = 0, t_sum = 0;
+  for (std::size_t w = 0; w + 1 < ups.size(); ++w) {
+    double hi = -1e9, lo = 1e9;
+    for (const auto& r : rows)
+      if (r[0] >= ups[w] && r[0] < ups[w + 1]) { hi = std::max(hi, r[1]); lo = std::min(lo, r[1]); }
+    h_sum += hi - lo;
+    t_sum += ups[w + 1] - ups[w];
+  }
+  const double waves = double(ups.size() - 1), height = h_sum / waves, period = t_sum / waves;
+  std::printf("x = 6.5 m: %g waves, H = %.4f m (%+.1f %% of 0.15), T = %.3f s\n", waves, height,
+              100 * (height / 0.15 - 1), period);
+  EXPECT_NEAR(height, 0.15, 0.10 * 0.15);
+  EXPECT_NEAR(period, 2.0, 0.02 * 2.0);
+}
+
+TEST_F(PistonWaves, GaugesEqualTheReferenceFiles) {
+  ASSERT_EQ(summary_.status, "finished") << summary_.message;
+  const fs::path ref = fs::path(SHOAL_SOURCE_DIR) / "tests" / "reference" / "PistonWaves";
+  const bool regenerate = std::getenv("SHOAL_REGENERATE_REFERENCE") != nullptr;
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "gauges")) {
+    const fs::path mine = entry.path(), theirs = ref / entry.path().filename();
+    if (regenerate) {
+      fs::create_directories(ref);
+      fs::copy_file(mine, theirs, fs::copy_options::overwrite_existing);
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(theirs)) << theirs << " missing: regenerate (see the header of this test)";
+    std::string h1, h2;
+    const auto a = read_csv(mine, &h1), b = read_csv(theirs, &h2);
+    EXPECT_EQ(h1, h2) << mine;
+    ASSERT_EQ(a.size(), b.size()) << mine;
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 0; j < a[i].size() && j < b[i].size(); ++j)
+        if (std::isfinite(b[i][j])) worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
+    EXPECT_LE(worst, 1e-3) << mine.filename() << ": largest difference " << worst;
+    ++compared;
+  }
+  if (regenerate) GTEST_SKIP() << "references regenerated in " << ref;
+  EXPECT_EQ(compared, 7);
+}
+
+}  // namespace
+}  // namespace shoal

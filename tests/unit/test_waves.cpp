@@ -1,0 +1,177 @@
+// Wavemaker, motions, damping and gauges. References: the worked table of the piston theory
+// (../shared/validation/theory/piston_wavemaker_table.csv, from the Biesel/Madsen formulas), calculus
+// (velocity = d displacement/dt), the damping formula of the DualSPHysics reference §9.3, and exact
+// properties of the Shepard-normalised gauges.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "case/loader.hpp"
+#include "shoal/core/error.hpp"
+#include "measure/gauges.hpp"
+#include "solver/motion.hpp"
+#include "solver/simulation.hpp"
+#include "support/test_cases.hpp"
+
+namespace shoal {
+namespace {
+
+TEST(Piston, MatchesTheTheoryTable) {
+  std::ifstream in(std::string(SHOAL_VALIDATION_DIR) + "/theory/piston_wavemaker_table.csv");
+  ASSERT_TRUE(in);
+  std::string line;
+  bool header = false;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) { header = true; continue; }
+    std::stringstream ss(line);
+    std::vector<double> v;
+    std::string tok;
+    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
+    // d, T, H, k, L, kd, c, H/S0, S0, amp1, amp2, ...
+    PistonWave w;
+    w.depth = v[0]; w.period = v[1]; w.height = v[2]; w.order = 2;
+    w.derive();
+    // The table is printed to 4-6 significant digits: compare to 1e-3 relative (amp2 to 1e-6 m absolute).
+    EXPECT_NEAR(w.k, v[3], 1e-3 * v[3]) << line;
+    EXPECT_NEAR(w.wavelength(), v[4], 1e-3 * v[4]);
+    EXPECT_NEAR(w.m1, v[7], 1e-3 * v[7]);
+    EXPECT_NEAR(w.stroke, v[8], 1e-3 * v[8]);
+    EXPECT_NEAR(w.a2, v[10], 1e-6 + 1e-3 * std::abs(v[10]));
+    ++rows;
+  }
+  EXPECT_GE(rows, 10);
+}
+
+TEST(Piston, MotionIsTheFormulaAfterTheRamp) {
+  PistonWave w;
+  w.height = 0.15; w.period = 2; w.depth = 0.66; w.order = 2; w.ramp_periods = 1;
+  w.derive();
+  for (double t = 2.0; t < 12; t += 0.137) {
+    double x, v;
+    w.motion(t, x, v);
+    const double th = w.omega * t;
+    EXPECT_NEAR(x, 0.5 * w.stroke * std::sin(th) + w.a2 * std::sin(2 * th), 1e-14);
+    EXPECT_NEAR(v, 0.5 * w.stroke * w.omega * std::cos(th) + 2 * w.omega * w.a2 * std::cos(2 * th), 1e-13);
+  }
+}
+
+TEST(Piston, RampIsSmoothAndVelocityIsTheDerivative) {
+  PistonWave w;
+  w.height = 0.15; w.period = 2; w.depth = 0.66; w.order = 2; w.ramp_periods = 1; w.start = 0.5;
+  w.derive();
+  double x0, v0;
+  w.motion(0.5, x0, v0);
+  EXPECT_EQ(x0, 0.0);
+  EXPECT_EQ(v0, 0.0);
+  for (double t = 0.3; t < 5; t += 0.01) {
+    double xm, vm, xp, vp, x, v;
+    const double e = 1e-6;
+    w.motion(t - e, xm, vm);
+    w.motion(t + e, xp, vp);
+    w.motion(t, x, v);
+    EXPECT_NEAR(v, (xp - xm) / (2 * e), 1e-6) << "t = " << t;
+  }
+  EXPECT_TRUE(w.within_madsen_limit());
+  EXPECT_NEAR(w.ursell(), 10.7, 0.1);  // the reference's H L^2 / d^3 for this case
+}
+
+TEST(Motion, SinusoidalAndTimeSeries) {
+  MotionSpec s;
+  s.kind = MotionSpec::Kind::Sinusoidal;
+  s.amplitude = Vec3d(0.1, 0, 0.02);
+  s.frequency = 0.5;
+  const BodyState a = evaluate_motion(s, 0.5);
+  EXPECT_NEAR(a.displacement.x, 0.1 * std::sin(kPi * 0.5), 1e-15);
+  EXPECT_NEAR(a.velocity.z, 0.02 * kPi * std::cos(kPi * 0.5), 1e-15);
+  MotionSpec ts;
+  ts.kind = MotionSpec::Kind::TimeSeries;
+  ts.times = {0, 1, 3};
+  ts.displacements = {Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(1, 0, 2)};
+  EXPECT_NEAR(evaluate_motion(ts, 0.25).displacement.x, 0.25, 1e-15);
+  EXPECT_NEAR(evaluate_motion(ts, 2).displacement.z, 1.0, 1e-15);
+  EXPECT_NEAR(evaluate_motion(ts, 2).velocity.z, 1.0, 1e-15);
+  EXPECT_NEAR(evaluate_motion(ts, 9).displacement.z, 2.0, 1e-15);
+}
+
+TEST(Damping, ReductionFollowsTheZoneFormula) {
+  DampingZone z;
+  z.origin = Vec3d(11, 0, 0); z.normal = Vec3d(1, 0, 0); z.length = 4.5; z.overlimit = 1; z.redumax = 10;
+  const Vec3f u(1, 0, -2);
+  const double dt = 1e-3;
+  EXPECT_EQ(z.damp(Vec3d(10, 0, 0.3), u, dt).x, 1.0f);   // before the zone
+  EXPECT_EQ(z.damp(Vec3d(17, 0, 0.3), u, dt).x, 1.0f);   // beyond limit + overlimit
+  const double f = 2.0 / 4.5;
+  EXPECT_NEAR(z.damp(Vec3d(13, 0, 0.3), u, dt).x, 1 - dt * f * f * 10, 1e-7);
+  EXPECT_NEAR(z.damp(Vec3d(16, 0, 0.3), u, dt).z, -2 * (1 - dt * 10), 1e-6);  // f = 1 in the overlimit
+}
+
+TEST(Gauges, ElevationOfStillWaterAndShepardVelocity) {
+  Simulation sim(load_case_from_string(testing::tank_case_2d(1.0, 0.5, 0.02), "t.xml"));
+  const Constants& c = sim.setup().constants;
+  Particles p = sim.initial_particles();
+  GaugeSpec e;
+  e.kind = GaugeSpec::Kind::Elevation;
+  e.point = Vec3d(0.5, 0, 0);
+  e.zmin = 0.2; e.zmax = 0.9;
+  const double z = GaugeRecorder::evaluate(e, c, p)[0];
+  // The 0.4 kernel-sum contour of a lattice sits between the top particle row (0.49) and half a spacing
+  // above the box top (0.51).
+  EXPECT_GT(z, 0.49);
+  EXPECT_LT(z, 0.51);
+  for (std::size_t i = 0; i < p.size(); ++i) p.vel[i] = Vec3f(real(0.3), 0, real(-0.1));
+  GaugeSpec v;
+  v.kind = GaugeSpec::Kind::Velocity;
+  v.point = Vec3d(0.5, 0, 0.3);
+  const auto u = GaugeRecorder::evaluate(v, c, p);
+  EXPECT_NEAR(u[0], 0.3, 1e-6);
+  EXPECT_NEAR(u[2], -0.1, 1e-6);
+  GaugeSpec pr;
+  pr.kind = GaugeSpec::Kind::Pressure;
+  pr.point = Vec3d(0.5, 0, 0.25);
+  EXPECT_NEAR(GaugeRecorder::evaluate(pr, c, p)[0], 1000 * 9.81 * 0.25, 0.01 * 1000 * 9.81 * 0.25);
+  GaugeSpec m;
+  m.kind = GaugeSpec::Kind::MaxZ;
+  m.point = Vec3d(0.5, 0, 0);
+  EXPECT_NEAR(GaugeRecorder::evaluate(m, c, p)[0], 0.49, 1e-9);
+}
+
+TEST(Loader, PistonWavesCaseHasItsParts) {
+  const CaseSpec s = load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml");
+  ASSERT_EQ(s.motions.size(), 1u);
+  EXPECT_EQ(s.motions[0].kind, MotionSpec::Kind::Piston);
+  EXPECT_NEAR(s.motions[0].piston.k, 1.389, 1e-3);
+  ASSERT_EQ(s.damping.size(), 1u);
+  EXPECT_NEAR(s.damping[0].length, 4.5, 1e-12);
+  EXPECT_EQ(s.gauges.gauges.size(), 7u);
+  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml"));
+  EXPECT_EQ(sim.initial_particles().count(kMovingBound), 3u * 33u);  // 0.09 x 1.0 at dp 0.03
+}
+
+TEST(Loader, MotionErrors) {
+  const std::string base = testing::tank_case_2d(0.4, 0.2, 0.02);
+  std::string bad = base;
+  bad.insert(bad.find("<geometry>"), "<motions><piston name=\"p\" height=\"0.1\" period=\"2\"/></motions>");
+  try {
+    load_case_from_string(bad, "m.xml");
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("<piston>: missing attribute 'depth'"), std::string::npos) << e.what();
+  }
+  std::string unknown = base;
+  unknown.insert(unknown.find("</geometry>"), "<solid min=\"0.1 0\" max=\"0.2 0.1\" motion=\"padle\"/>");
+  unknown.insert(unknown.find("<geometry>"), "<motions><piston name=\"paddle\" height=\"0.1\" period=\"2\" depth=\"0.2\"/></motions>");
+  try {
+    load_case_from_string(unknown, "m.xml");
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("no motion named 'padle'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'paddle'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace shoal
