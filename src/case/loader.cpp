@@ -25,34 +25,30 @@ struct Reader {
     throw CaseError(file, e ? e->GetLineNum() : 0, e ? "<" + std::string(e->Name()) + ">" : "", msg, hint);
   }
 
+  // The hint for a name that is not in `allowed`: the closest one, or the whole list.
+  static std::string name_hint(const std::string& name, const std::vector<std::string>& allowed, const char* open,
+                               const char* close) {
+    const std::string guess = suggest_key(name, allowed);
+    if (!guess.empty()) return std::string("did you mean ") + open + guess + close + "?";
+    std::string list;
+    for (const auto& k : allowed) list += std::string(list.empty() ? "" : ", ") + open + k + close;
+    return "allowed: " + list;
+  }
+  static bool contains(const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  }
+
   void check_attributes(const XMLElement* e, const std::vector<std::string>& allowed) const {
-    for (auto* a = e->FirstAttribute(); a; a = a->Next()) {
-      const std::string name = a->Name();
-      bool ok = false;
-      for (const auto& k : allowed) ok = ok || k == name;
-      if (!ok) {
-        const std::string guess = suggest_key(name, allowed);
-        std::string list;
-        for (const auto& k : allowed) list += std::string(list.empty() ? "" : ", ") + k;
-        fail(e, "unknown attribute '" + name + "'",
-             guess.empty() ? "allowed: " + list : "did you mean '" + guess + "'?");
-      }
-    }
+    for (auto* a = e->FirstAttribute(); a; a = a->Next())
+      if (!contains(allowed, a->Name()))
+        fail(e, "unknown attribute '" + std::string(a->Name()) + "'", name_hint(a->Name(), allowed, "'", "'"));
   }
 
   void check_children(const XMLElement* e, const std::vector<std::string>& allowed) const {
-    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      const std::string name = c->Name();
-      bool ok = false;
-      for (const auto& k : allowed) ok = ok || k == name;
-      if (!ok) {
-        const std::string guess = suggest_key(name, allowed);
-        std::string list;
-        for (const auto& k : allowed) list += std::string(list.empty() ? "" : ", ") + "<" + k + ">";
-        throw CaseError(file, c->GetLineNum(), "<" + name + ">", "unknown element inside <" + std::string(e->Name()) + ">",
-                        guess.empty() ? "allowed: " + list : "did you mean <" + guess + ">?");
-      }
-    }
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (!contains(allowed, c->Name()))
+        throw CaseError(file, c->GetLineNum(), "<" + std::string(c->Name()) + ">",
+                        "unknown element inside <" + std::string(e->Name()) + ">", name_hint(c->Name(), allowed, "<", ">"));
   }
 
   std::string required(const XMLElement* e, const char* attr) const {

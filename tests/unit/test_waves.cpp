@@ -4,7 +4,10 @@
 // properties of the Shepard-normalised gauges.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -171,6 +174,62 @@ TEST(Loader, MotionErrors) {
     EXPECT_NE(std::string(e.what()).find("no motion named 'padle'"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("did you mean 'paddle'"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace shoal
+
+namespace shoal {
+namespace {
+
+TEST(Loader, TimeSeriesMotionFromCsvRelativeToTheCase) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("shoal_ts_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "motion.csv") << "time_s,x_m,y_m,z_m\n0,0,0,0\n1,0.1,0,0\n2,0.1,0,0.05\n";
+  std::string xml = testing::tank_case_2d(0.6, 0.2, 0.02);
+  xml.insert(xml.find("<geometry>"), "<motions><timeseries name=\"ts\" file=\"motion.csv\"/></motions>");
+  xml.insert(xml.find("</geometry>"), "<solid min=\"0.5 0.3\" max=\"0.56 0.36\" motion=\"ts\"/>");
+  const std::string path = (dir / "case.xml").string();
+  std::ofstream(path) << xml;
+  const CaseSpec spec = load_case(path);
+  ASSERT_EQ(spec.motions.size(), 1u);
+  EXPECT_EQ(spec.motions[0].times.size(), 3u);
+  EXPECT_NEAR(evaluate_motion(spec.motions[0], 1.5).displacement.z, 0.025, 1e-12);
+  Simulation sim(load_case(path));
+  EXPECT_EQ(sim.initial_particles().count(kMovingBound), 9u);  // 3 x 3 at dp 0.02
+  // A run moves them: at the end every moving particle is displaced by the motion at the final time.
+  RunOptions opt;
+  opt.max_steps = 50;
+  const RunSummary s = sim.run(opt);
+  const Vec3d d = evaluate_motion(spec.motions[0], s.time).displacement;
+  const Particles& start = sim.initial_particles();
+  const Particles& end = sim.particles();
+  int moved = 0;
+  for (std::size_t i = 0; i < end.size(); ++i) {
+    if (end.type[i] != kMovingBound) continue;
+    const Vec3d x0 = start.pos[end.id[i]];  // ids are generation indices
+    EXPECT_NEAR(end.pos[i].x, x0.x + d.x, 1e-12);
+    EXPECT_NEAR(end.pos[i].z, x0.z + d.z, 1e-12);
+    ++moved;
+  }
+  EXPECT_EQ(moved, 9);
+}
+
+TEST(Generate, SlopeMakesWallAndRemovesFluidBelowIt) {
+  std::string xml = testing::tank_case_2d(1.0, 0.3, 0.02);
+  xml.insert(xml.find("</geometry>"), "<slope from=\"0.5 0\" to=\"1.0 0.25\" layers=\"2\"/>");
+  Simulation sim(load_case_from_string(xml, "s.xml"));
+  const Particles& p = sim.initial_particles();
+  const double len = std::sqrt(0.5 * 0.5 + 0.25 * 0.25);
+  const std::size_t slope = 2 * std::size_t(std::floor(len / 0.02 + 1e-6));
+  Simulation flat(load_case_from_string(testing::tank_case_2d(1.0, 0.3, 0.02), "f.xml"));
+  EXPECT_EQ(p.count(kFixedBound), flat.initial_particles().count(kFixedBound) + slope);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] != kFluid || p.pos[i].x < 0.5) continue;
+    const double z_line = 0.5 * (p.pos[i].x - 0.5);
+    EXPECT_GE(p.pos[i].z, z_line + 0.5 * 0.02 - 1e-12) << "fluid below the slope at x = " << p.pos[i].x;
+  }
+  EXPECT_LT(p.count(kFluid), flat.initial_particles().count(kFluid));
 }
 
 }  // namespace
