@@ -27,10 +27,10 @@ void CellList::build(const std::vector<Vec3d>& pos, std::vector<std::uint32_t>& 
   const std::uint32_t nc = geo_.cell_count();
   cell_.resize(n);
   count_.assign(nc + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_[i] = geo_.cell_of(pos[i]);
-    ++count_[cell_[i] + 1];
-  }
+  const long ln = long(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < ln; ++i) cell_[i] = geo_.cell_of(pos[i]);
+  for (std::size_t i = 0; i < n; ++i) ++count_[cell_[i] + 1];
   begin_.resize(nc + 1);
   begin_[0] = 0;
   for (std::uint32_t c = 0; c < nc; ++c) begin_[c + 1] = begin_[c] + count_[c + 1];

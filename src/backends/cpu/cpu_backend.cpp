@@ -208,27 +208,28 @@ class CpuBackend final : public Backend {
     const double lo = setup_.formulation.rho_out_min, hi = setup_.formulation.rho_out_max;
     const bool two_d = setup_.constants.dim == 2;
     const std::size_t n = size();
-    for (std::size_t i = 0; i < n; ++i) {
+    const long ln = long(n);
+    long first_bad = ln, flagged = 0;
+    // Parallel scan (the common case: nothing to do), then a serial pass only when something was found.
+#pragma omp parallel for schedule(static) reduction(min : first_bad) reduction(+ : flagged)
+    for (long i = 0; i < ln; ++i) {
       const Vec3d& p = pos_[i];
       const Vec3f& v = vel_[i];
       const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(v.x) &&
                           std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(rho_[i]);
-      if (!finite) return {true, id_[i], p, v, rho_[i]};
+      if (!finite) first_bad = std::min(first_bad, i);
+      else if (type_[i] == kFluid && outside(i, lo, hi, two_d)) ++flagged;
     }
+    if (first_bad < ln) return {true, id_[first_bad], pos_[first_bad], vel_[first_bad], rho_[first_bad]};
+    if (flagged == 0) return {};
     std::size_t removed = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const Vec3d& p = pos_[i];
-      const Vec3f& v = vel_[i];
-      if (type_[i] != kFluid) continue;
+      if (type_[i] != kFluid || !outside(long(i), lo, hi, two_d)) continue;
       const bool out_rho = rho_[i] < lo || rho_[i] > hi;
-      const bool out_pos = p.x < domain_min_.x || p.x > domain_max_.x || p.z < domain_min_.z ||
-                           p.z > domain_max_.z || (!two_d && (p.y < domain_min_.y || p.y > domain_max_.y));
-      if (out_rho || out_pos) {
-        excluded.push_back({id_[i], p, v, rho_[i], out_rho ? ExclusionReason::Density : ExclusionReason::Position,
-                            time, step});
-        type_[i] = kExcludedMark;
-        ++removed;
-      }
+      excluded.push_back({id_[i], pos_[i], vel_[i], rho_[i], out_rho ? ExclusionReason::Density : ExclusionReason::Position,
+                          time, step});
+      type_[i] = kExcludedMark;
+      ++removed;
     }
     if (removed) compact();
     return {};
@@ -266,6 +267,12 @@ class CpuBackend final : public Backend {
 
  private:
   static constexpr std::uint8_t kExcludedMark = 255;
+
+  bool outside(long i, double lo, double hi, bool two_d) const {
+    const Vec3d& p = pos_[i];
+    return rho_[i] < lo || rho_[i] > hi || p.x < domain_min_.x || p.x > domain_max_.x || p.z < domain_min_.z ||
+           p.z > domain_max_.z || (!two_d && (p.y < domain_min_.y || p.y > domain_max_.y));
+  }
 
   void sort_by_cell() {
     cells_.build(pos_, order_);
