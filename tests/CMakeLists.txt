@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Each test executable gets one ctest label; make test runs all but `slow` and `cuda`.
-function(shoal_test name label)
+function(shoal_test_executable name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE shoal_core GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,7 +11,18 @@ function(shoal_test name label)
                              SHOAL_VALIDATION_DIR="${CMAKE_SOURCE_DIR}/../shared/validation"
                              SHOAL_BINARY="$<TARGET_FILE:shoal>")
   add_dependencies(${name} shoal)
+endfunction()
+
+function(shoal_test name label)
+  shoal_test_executable(${name} ${ARGN})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Tests that share one expensive run (a gtest fixture) stay one ctest entry, so the run happens once.
+function(shoal_test_shared_run name label)
+  shoal_test_executable(${name} ${ARGN})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
 
 shoal_test(test_unit_kernels unit unit/test_kernels.cpp)
@@ -24,7 +35,7 @@ shoal_test(test_unit_cli unit unit/test_cli.cpp)
 shoal_test(test_unit_waves unit unit/test_waves.cpp)
 shoal_test(test_regression_still_water regression regression/test_still_water.cpp)
 shoal_test(test_regression_dam_break regression regression/test_dam_break.cpp)
-shoal_test(test_regression_piston_waves regression regression/test_piston_waves.cpp)
+shoal_test_shared_run(test_regression_piston_waves regression regression/test_piston_waves.cpp)
 
 # The output opens in a real reader (pyvista/VTK, offscreen): tools/check_xdmf.py.
 find_program(SHOAL_VENV_PYTHON NAMES python3 PATHS ${CMAKE_SOURCE_DIR}/.venv/bin NO_DEFAULT_PATH)
