@@ -48,6 +48,16 @@ std::vector<ParamDef> build_table() {
        "Density diffusion: none, Molteni & Colagrossi 2009, Fourtakas 2019 (inner fluid), Fourtakas full.",
        {{"none", 0}, {"molteni", 1}, {"fourtakas", 2}, {"fourtakasfull", 3}}},
       {"DensityDTvalue", P::Real, "0.1", 0, 1, "-", "delta coefficient of density diffusion.", {}},
+      {"Shifting", P::Enum, "none", 0, kInf, "-",
+       "Standard shifting: none, ignore walls (nobound), ignore fixed walls (nofixed), full. 4 (advanced) is not "
+       "implemented yet.",
+       {{"none", 0}, {"nobound", 1}, {"nofixed", 2}, {"full", 3}, {"advanced", 4}}},
+      {"ShiftCoef", P::Real, "-2", -1000, 1000, "-", "A of standard shifting (negative: down the concentration gradient).", {}},
+      {"ShiftTFS", P::Real, "0", 0, 3, "-",
+       "Free-surface threshold on div r for standard shifting (0 = off; about 1.5 in 2D, 2.75 in 3D).", {}},
+      {"ShiftForm", P::Enum, "skillen", 0, kInf, "-",
+       "Shifting magnitude: skillen (A h |u| dt, Skillen et al. 2013) or lind (A h^2, Lind et al. 2012).",
+       {{"skillen", 0}, {"lind", 1}}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},
       {"TimeOut", P::Real, "", 1e-7, 1e7, "s", "Interval between particle outputs.", {}},
@@ -131,9 +141,6 @@ std::string suggest_key(const std::string& key, const std::vector<std::string>& 
 
 std::string unsupported_reason(const std::string& key) {
   static const std::map<std::string, std::string> planned = {
-      {"Shifting", "shifting is not implemented yet"},
-      {"ShiftCoef", "shifting is not implemented yet"},
-      {"ShiftTFS", "shifting is not implemented yet"},
       {"ShiftAdvCoef", "advanced shifting is not implemented yet"},
       {"ShiftAdvALE", "ALE terms are not implemented yet"},
       {"ShiftAdvNCPress", "non-conservative pressure is not implemented yet"},

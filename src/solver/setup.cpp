@@ -60,6 +60,13 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   f.visco_bound_factor = p.number("ViscoBoundFactor");
   f.diffusion = DiffusionKind(p.integer("DensityDT"));
   f.diffusion_delta = p.number("DensityDTvalue");
+  f.shifting = p.integer("Shifting");
+  if (f.shifting == 4)
+    fail("Shifting", "advanced shifting (4) is not implemented yet", "use nobound (1), nofixed (2) or full (3)");
+  f.shift_coef = p.number("ShiftCoef");
+  f.shift_tfs = p.number("ShiftTFS");
+  f.shift_lind = p.integer("ShiftForm") == 1;
+  if (f.shift_tfs >= spec.dim) fail("ShiftTFS", "must be below the dimension (div r of a full support is dim)");
   f.step = StepAlgorithm(p.integer("StepAlgorithm"));
   f.verlet_steps = p.integer("VerletSteps");
   f.cfl = p.number("CFLnumber");

@@ -31,6 +31,9 @@ struct Formulation {
   double visco_value = 0, visco_bound_factor = 1;
   DiffusionKind diffusion = DiffusionKind::None;
   double diffusion_delta = 0.1;
+  int shifting = 0;  // 0 none, 1 ignore walls, 2 ignore fixed walls, 3 full
+  double shift_coef = -2, shift_tfs = 0;
+  bool shift_lind = false;
   StepAlgorithm step = StepAlgorithm::Symplectic;
   int verlet_steps = 40;
   double cfl = 0.2, dt_ini = 0, dt_min = 0, dt_fixed = 0;

@@ -79,6 +79,7 @@ Simulation::Simulation(CaseSpec spec) : spec_(std::move(spec)), setup_(make_setu
 Simulation::~Simulation() = default;
 
 std::string Simulation::backend_name() const { return backend_->name(); }
+std::size_t Simulation::backend_memory_bytes() const { return backend_->memory_bytes(); }
 
 RunSummary Simulation::run(const RunOptions& opt) {
   using clock = std::chrono::steady_clock;

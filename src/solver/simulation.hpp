@@ -49,6 +49,7 @@ class Simulation {
   const Particles& particles() const { return current_; }  // host copy after run()
   const std::vector<ExcludedParticle>& excluded() const { return excluded_; }
   std::size_t memory_estimate_bytes() const { return memory_estimate_; }
+  std::size_t backend_memory_bytes() const;  // what the backend holds now
   std::string backend_name() const;
 
   RunSummary run(const RunOptions& options);

@@ -60,7 +60,7 @@ TEST(Loader, UnknownParameterSuggests) {
 }
 
 TEST(Loader, UnsupportedDualSphysicsKeySaysSo) {
-  const std::string e = error_of(kGood, {{"Shifting", "4"}});
+  const std::string e = error_of(kGood, {{"ShiftAdvALE", "1"}});
   EXPECT_NE(e.find("not supported by this version of Shoal"), std::string::npos) << e;
 }
 

@@ -20,10 +20,10 @@ namespace {
 
 using ForcesFn = StepMaxima (*)(const void* terms, const CellList&, const InteractionInput&, const InteractionOutput&);
 
-template <class K, class V, class D>
+template <class K, class V, class D, class S>
 StepMaxima forces_entry(const void* terms, const CellList& cells, const InteractionInput& in,
                         const InteractionOutput& out) {
-  return compute_forces(*static_cast<const ForceTerms<K, V, D>*>(terms), cells, in, out);
+  return compute_forces(*static_cast<const ForceTerms<K, V, D, S>*>(terms), cells, in, out);
 }
 
 // Owns the ForceTerms object of the selected combination and the matching loop.
@@ -31,22 +31,34 @@ struct ForceKernel {
   std::shared_ptr<void> terms;
   ForcesFn fn = nullptr;
   std::string description;
+  bool shifting = false;
 };
 
-template <class K, class V, class D>
-ForceKernel make_kernel(const SimulationSetup& s, const K& kernel, const V& visco, const D& diffusion) {
-  auto terms = std::make_shared<ForceTerms<K, V, D>>();
+template <class K, class V, class D, class S>
+ForceKernel make_terms(const SimulationSetup& s, const K& kernel, const V& visco, const D& diffusion, const S& shifting) {
+  auto terms = std::make_shared<ForceTerms<K, V, D, S>>();
   const Constants& c = s.constants;
   terms->kernel = kernel;
   terms->viscosity = visco;
   terms->diffusion = diffusion;
+  terms->shifting = shifting;
   terms->support2 = real(c.support() * c.support());
   terms->eta2 = real(c.eta2());
   terms->mass_fluid = real(c.mass_fluid);
   terms->mass_bound = real(c.mass_bound);
   terms->two_d = c.dim == 2;
-  return {terms, &forces_entry<K, V, D>, std::string(name_of(s.formulation.kernel)) + " + " +
-                                              V::name + " + " + D::name};
+  return {terms, &forces_entry<K, V, D, S>,
+          std::string(name_of(s.formulation.kernel)) + " + " + V::name + " + " + D::name + " + " + S::name,
+          S::active};
+}
+
+// The last level of the dispatch: shifting on or off.
+template <class K, class V, class D>
+ForceKernel make_kernel(const SimulationSetup& s, const K& kernel, const V& visco, const D& diffusion) {
+  if (s.formulation.shifting == 0) return make_terms(s, kernel, visco, diffusion, NoShifting{});
+  StandardShifting shift;
+  shift.mode = s.formulation.shifting;
+  return make_terms(s, kernel, visco, diffusion, shift);
 }
 
 template <class K, class V>
@@ -110,6 +122,12 @@ class CpuBackend final : public Backend {
     if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
     cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim, kCellDivisor);
     gravity_ = Vec3f(s.constants.gravity);
+    shift_law_.coef = real(s.formulation.shift_coef);
+    shift_law_.lind = s.formulation.shift_lind;
+    shift_law_.h = real(s.constants.h);
+    shift_law_.tfs = real(s.formulation.shift_tfs);
+    shift_law_.dim = real(s.constants.dim);
+    shift_law_.max_step = real(0.1 * s.constants.dp);
   }
 
   std::string name() const override {
@@ -127,6 +145,7 @@ class CpuBackend final : public Backend {
     drho_.assign(size(), 0);
     press_.assign(size(), 0);
     inv_rho_.assign(size(), 0);
+    if (forces_.shifting) shift_.assign(size(), ShiftAccum{});  // allocated only when shifting is on
   }
   void download(Particles& p) const override {
     p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
@@ -136,7 +155,7 @@ class CpuBackend final : public Backend {
   std::size_t size() const override { return pos_.size(); }
   std::size_t memory_bytes() const override {
     const std::size_t per = sizeof(Vec3d) * 2 + sizeof(Vec3f) * 5 + sizeof(real) * 6 + 1 + 4 * 3;
-    return per * size() + cells_.cell_begin().size() * 4;
+    return per * size() + cells_.cell_begin().size() * 4 + shift_.capacity() * sizeof(ShiftAccum);
   }
 
   StepMaxima interact() override {
@@ -148,7 +167,7 @@ class CpuBackend final : public Backend {
       inv_rho_[i] = real(1) / rho_[i];
     }
     InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
-    InteractionOutput out{ace_.data(), drho_.data()};
+    InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr};
     return forces_.fn(forces_.terms.get(), cells_, in, out);
   }
 
@@ -171,13 +190,16 @@ class CpuBackend final : public Backend {
   void symplectic_corrector(double dt) override {
     if (!predicted_) throw std::logic_error("corrector without predictor");
     const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const bool shifting = forces_.shifting;
     const long n = long(size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
       if (type_[i] == kFluid) {
+        // Standard shifting in the corrector, with the predicted velocity and the full step (as DualSPHysics).
+        const Vec3f shift = shifting ? shift_law_.displacement(shift_[i], norm(vel_[i]), rdt) : Vec3f();
         const auto s = integrate::symplectic_corrector({pos0_[i], vel0_[i], rho0_[i]}, ace_[i], drho_[i], rho_[i],
                                                        gravity_, rdt);
-        pos_[i] = s.pos; vel_[i] = s.vel; rho_[i] = s.rho;
+        pos_[i] = s.pos + Vec3d(shift); vel_[i] = s.vel; rho_[i] = s.rho;
       } else {
         rho_[i] = integrate::clamp_wall_density(integrate::symplectic_density(rho0_[i], rho_[i], drho_[i], rdt), rho0);
       }
@@ -187,6 +209,7 @@ class CpuBackend final : public Backend {
 
   void verlet_step(double dt, bool euler) override {
     const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const bool shifting = forces_.shifting;
     const long n = long(size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
@@ -197,7 +220,8 @@ class CpuBackend final : public Backend {
       rho_prev_[i] = rho_[i];
       const auto s = integrate::verlet(prev, cur, ace_[i], drho_[i], gravity_, rdt, euler);
       if (type_[i] == kFluid) {
-        pos_[i] = s.pos; vel_[i] = s.vel; rho_[i] = s.rho;
+        const Vec3f shift = shifting ? shift_law_.displacement(shift_[i], norm(cur.vel), rdt) : Vec3f();
+        pos_[i] = s.pos + Vec3d(shift); vel_[i] = s.vel; rho_[i] = s.rho;
       } else {
         rho_[i] = integrate::clamp_wall_density(s.rho, rho0);
       }
@@ -308,6 +332,7 @@ class CpuBackend final : public Backend {
     if (has_bodies_) { body_.resize(j); origin_.resize(j); }
     pos_.resize(j); pos_prev_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
     ace_.resize(j); drho_.resize(j); press_.resize(j); inv_rho_.resize(j);
+    if (forces_.shifting) shift_.resize(j);
   }
 
   SimulationSetup setup_;
@@ -323,6 +348,8 @@ class CpuBackend final : public Backend {
   std::vector<std::uint32_t> id_, order_, scratch_u32_;
   bool predicted_ = false;
   bool has_bodies_ = false;
+  std::vector<ShiftAccum> shift_;
+  ShiftLaw shift_law_;
 };
 
 }  // namespace

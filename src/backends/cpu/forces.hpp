@@ -17,17 +17,18 @@
 
 namespace shoal {
 
-template <class Kernel, class Viscosity, class Diffusion>
+template <class Kernel, class Viscosity, class Diffusion, class Shifting = NoShifting>
 struct ForceTerms {
   Kernel kernel;
   Viscosity viscosity;
   Diffusion diffusion;
+  Shifting shifting;
   real support2 = 0, eta2 = 0, mass_fluid = 0, mass_bound = 0;
   bool two_d = true;
 };
 
-template <class Kernel, class Viscosity, class Diffusion>
-StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, const CellList& cells,
+template <class Kernel, class Viscosity, class Diffusion, class Shifting>
+StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion, Shifting>& t, const CellList& cells,
                           const InteractionInput& in, const InteractionOutput& out) {
   double ace_max = 0, vel_max = 0, visc_max = 0;
   const long n = long(in.n);
@@ -40,6 +41,7 @@ StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, con
     Vec3f ace;
     real div_sum = 0;
     DiffusionAccum diff;
+    ShiftAccum shift;
     real visc_dt = 0;
     real tensile_a = 0;
     if constexpr (Kernel::has_tensile_correction) tensile_a = Kernel::tensile_r(in.press[a], rho_a);
@@ -74,6 +76,8 @@ StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, con
         if constexpr (Diffusion::active)
           t.diffusion.pair(diff, rho_a, rho_b, volume_b, dot(r, grad_w) * inv_r2_eta2, r.z, real(0), wall_b);
 #endif
+        if constexpr (Shifting::active)
+          t.shifting.pair(shift, volume_b, grad_w, dot(r, grad_w), wall_b, in.type[b] == kFixedBound);
       }
     });
 
@@ -84,6 +88,7 @@ StepMaxima compute_forces(const ForceTerms<Kernel, Viscosity, Diffusion>& t, con
     if constexpr (Diffusion::active)
       if (fluid_a) out.drho[a] += diffusion_result(diff);
 #endif
+    if constexpr (Shifting::active) out.shift[a] = shift;
     visc_max = std::max(visc_max, double(visc_dt));
     if (fluid_a) {
       ace_max = std::max(ace_max, double(norm(ace)));

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/shifting.hpp"
 #include "shoal/physics/time_step.hpp"
 
 namespace shoal {
@@ -21,6 +22,7 @@ struct InteractionInput {
 struct InteractionOutput {
   Vec3f* ace = nullptr;  // SPH acceleration, without gravity
   real* drho = nullptr;  // d rho / dt
+  ShiftAccum* shift = nullptr;  // only when shifting is on
 };
 
 }  // namespace shoal

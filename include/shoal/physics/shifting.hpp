@@ -1,0 +1,62 @@
+// Standard particle shifting (a displacement down the particle-concentration gradient that keeps the
+// distribution regular). XML keys: Shifting, ShiftCoef, ShiftTFS, ShiftForm.
+//   grad C_a = sum_b V_b grad_a W_ab,      (div r)_a = -sum_b V_b x_ab . grad_a W_ab
+//   Skillen et al. (2013, CMAME 265:163), ShiftForm=skillen (default, as DualSPHysics):
+//        dx_a = A h |u_a| dt grad C_a
+//   Lind et al. (2012, J. Comput. Phys. 231:1499), ShiftForm=lind:   dx_a = A h^2 grad C_a
+//   A = ShiftCoef < 0 (default -2) moves particles from crowded to sparse regions.
+//   With ShiftTFS > 0 the shift is scaled by 0 if div r < TFS, else (div r - TFS)/(dim - TFS): particles at
+//   a free surface (truncated support, small div r) are not pushed out of the fluid.
+//   Each component is clipped to +-0.1 dp.
+// Modes (Shifting=1..3, DualSPHysics' numbering): 1 ignore walls (a particle with any wall neighbour is
+// not shifted; walls add nothing to grad C), 2 ignore fixed walls (only a fixed-wall neighbour cancels;
+// moving walls count like fluid), 3 full (walls count like fluid). Shifting=4 (advanced) is its own issue.
+#pragma once
+#include "shoal/core/vec.hpp"
+
+namespace shoal {
+
+struct ShiftAccum {
+  Vec3f grad_c;
+  real div_r = 0;
+  bool cancel = false;
+};
+
+struct NoShifting {
+  static constexpr bool active = false;
+  static constexpr const char* name = "none";
+  SHOAL_HD void pair(ShiftAccum&, real, const Vec3f&, real, bool, bool) const {}
+};
+
+struct StandardShifting {
+  static constexpr bool active = true;
+  static constexpr const char* name = "standard shifting";
+  int mode = 3;  // 1 ignore walls, 2 ignore fixed walls, 3 full
+
+  // r_dot_gradw = x_ab . grad_a W_ab; wall_b / fixed_b describe the neighbour.
+  SHOAL_HD void pair(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
+                     bool fixed_b) const {
+    acc.div_r -= volume_b * r_dot_gradw;
+    if (wall_b) {
+      if (mode == 1 || (mode == 2 && fixed_b)) { acc.cancel = true; return; }
+    }
+    acc.grad_c += grad_w * volume_b;
+  }
+};
+
+struct ShiftLaw {
+  real coef = -2;         // A
+  bool lind = false;      // D = A h^2 instead of A h |u| dt
+  real h = 0, tfs = 0, dim = 2, max_step = 0;  // max_step = 0.1 dp
+
+  SHOAL_HD Vec3f displacement(const ShiftAccum& acc, real speed, real dt) const {
+    if (acc.cancel) return Vec3f();
+    real d = lind ? coef * h * h : coef * h * speed * dt;
+    if (tfs > 0) d *= acc.div_r < tfs ? real(0) : (acc.div_r - tfs) / (dim - tfs);
+    Vec3f s = acc.grad_c * d;
+    const auto clip = [this](real x) { return x > max_step ? max_step : (x < -max_step ? -max_step : x); };
+    return Vec3f(clip(s.x), clip(s.y), clip(s.z));
+  }
+};
+
+}  // namespace shoal
