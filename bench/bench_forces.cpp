@@ -94,6 +94,7 @@ void terms() {
       {"ViscoTreatment=laminar", {{"DensityDT", "none"}, {"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}},
       {"Kernel=cubic", {{"DensityDT", "none"}, {"Kernel", "cubic"}}},
       {"StepAlgorithm=symplectic", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}}},
+      {"Shifting=nofixed", {{"DensityDT", "none"}, {"Shifting", "nofixed"}}},
   };
   interaction_time(variants[0].second, 100);  // warm-up: threads, page faults, clocks
   std::vector<double> best(variants.size(), 1e30);
