@@ -47,7 +47,6 @@ class Simulation {
   const SimulationSetup& setup() const { return setup_; }
   const Particles& initial_particles() const { return initial_; }
   const Particles& particles() const { return current_; }  // host copy after run()
-  const std::vector<ExcludedParticle>& excluded() const { return excluded_; }
   std::size_t memory_estimate_bytes() const { return memory_estimate_; }
   std::size_t backend_memory_bytes() const;  // what the backend holds now
   std::string backend_name() const;

@@ -10,19 +10,13 @@
 #include "case/loader.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
+#include "support/particle_arrays.hpp"
 #include "support/test_cases.hpp"
 
 namespace shoal {
 namespace {
 
-struct Lattice {
-  std::vector<Vec3d> pos;
-  std::vector<Vec3f> vel, ace;
-  std::vector<real> rho, press, drho, inv_rho;
-  std::vector<std::uint8_t> type;
-  std::vector<ShiftAccum> shift;
-  CellList cells;
-};
+using Lattice = testing::ParticleArrays;
 
 // An n x n 2D lattice (spacing dp), with walls (type 1) in the bottom `wall_rows` rows.
 Lattice lattice(int n, double dp, double h, int wall_rows, int moved, Vec3d offset) {
@@ -36,12 +30,7 @@ Lattice lattice(int n, double dp, double h, int wall_rows, int moved, Vec3d offs
     }
   pos[moved] = pos[moved] + offset;
   l.cells.configure(Vec3d(-dp, 0, -dp), Vec3d((n + 1) * dp, 0, (n + 1) * dp), 2 * h, 2, 2);
-  std::vector<std::uint32_t> order;
-  l.cells.build(pos, order);
-  for (auto i : order) { l.pos.push_back(pos[i]); l.type.push_back(type[i]); }
-  const std::size_t N = l.pos.size();
-  l.vel.assign(N, Vec3f()); l.ace.resize(N); l.rho.assign(N, 1000); l.press.assign(N, 0); l.drho.resize(N);
-  l.inv_rho.assign(N, real(1e-3)); l.shift.resize(N);
+  l.place(pos, type);
   return l;
 }
 
@@ -52,10 +41,7 @@ std::vector<ShiftAccum> run_shift(Lattice& l, int mode, double h, double dp) {
   t.support2 = real(4 * h * h);
   t.eta2 = real(0.01 * h * h);
   t.mass_fluid = t.mass_bound = real(1000 * dp * dp);
-  InteractionInput in{std::uint32_t(l.pos.size()), l.pos.data(), l.vel.data(), l.rho.data(), l.press.data(),
-                      l.inv_rho.data(), l.type.data()};
-  InteractionOutput out{l.ace.data(), l.drho.data(), l.shift.data()};
-  compute_forces(t, l.cells, in, out);
+  compute_forces(t, l.cells, l.in(), l.out());
   return l.shift;
 }
 

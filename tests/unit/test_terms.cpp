@@ -10,23 +10,12 @@
 #include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
 #include "shoal/physics/integrators.hpp"
+#include "support/particle_arrays.hpp"
 
 namespace shoal {
 namespace {
 
-struct Patch {
-  std::vector<Vec3d> pos;
-  std::vector<Vec3f> vel, ace;
-  std::vector<real> rho, press, drho, inv_rho;
-  std::vector<std::uint8_t> type;
-  CellList cells;
-  InteractionInput in() {
-    inv_rho.resize(rho.size());
-    for (std::size_t i = 0; i < rho.size(); ++i) inv_rho[i] = real(1) / rho[i];
-    return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), inv_rho.data(), type.data()};
-  }
-  InteractionOutput out() { return {ace.data(), drho.data()}; }
-};
+using Patch = testing::ParticleArrays;
 
 // An n x n (x m in 3D) lattice patch of spacing dp, jittered, sorted by cell.
 Patch make_patch(int n, double dp, int dim, double jitter, unsigned seed, double h) {
@@ -41,12 +30,7 @@ Patch make_patch(int n, double dp, int dim, double jitter, unsigned seed, double
         pos.emplace_back((i + 0.5 + jitter * u(rng)) * dp, dim == 3 ? (j + 0.5 + jitter * u(rng)) * dp : 0.0,
                          (k + 0.5 + jitter * u(rng)) * dp);
   p.cells.configure(Vec3d(-dp, dim == 3 ? -dp : 0, -dp), Vec3d((n + 1) * dp, (n + 1) * dp, (n + 1) * dp), 2 * h, dim);
-  std::vector<std::uint32_t> order;
-  p.cells.build(pos, order);
-  for (auto i : order) p.pos.push_back(pos[i]);
-  const std::size_t N = p.pos.size();
-  p.vel.resize(N); p.ace.resize(N); p.rho.resize(N); p.press.resize(N); p.drho.resize(N);
-  p.type.assign(N, kFluid);
+  p.place(pos, std::vector<std::uint8_t>(pos.size(), kFluid));
   return p;
 }
 

@@ -67,29 +67,19 @@ struct PistonWave {
     dr = 30 * tau * tau * (1 - tau) * (1 - tau) / tr;
   }
 
-  // Paddle displacement (m, along the piston direction) and velocity (m/s) at time t.
+  // Paddle displacement (m, along the piston direction) and velocity (m/s) at time t. Before `start` the
+  // paddle rests at 0; after start + duration (duration > 0) it rests where it stopped.
   SHOAL_HD void motion(double t, double& x, double& v) const {
-    if (t <= start || (duration > 0 && t > start + duration)) {
-      const double te = duration > 0 && t > start + duration ? start + duration : start;
-      x = te > start ? raw_displacement(te) : 0.0;
-      v = 0;
-      return;
-    }
+    const bool stopped = duration > 0 && t > start + duration;
+    const double te = stopped ? start + duration : t;
+    if (te <= start) { x = 0; v = 0; return; }
     double r, dr;
-    ramp(t, r, dr);
-    const double tt = t - start;
-    const double th = omega * tt + phase;
+    ramp(te, r, dr);
+    const double th = omega * (te - start) + phase;
     const double x0 = 0.5 * stroke * std::sin(th) + a2 * std::sin(2 * th);
     const double v0 = 0.5 * stroke * omega * std::cos(th) + 2 * omega * a2 * std::cos(2 * th);
     x = r * x0;
-    v = dr * x0 + r * v0;
-  }
-  SHOAL_HD double raw_displacement(double t) const {
-    double x, v;
-    PistonWave copy = *this;
-    copy.duration = 0;
-    copy.motion(t, x, v);
-    return x;
+    v = stopped ? 0.0 : dr * x0 + r * v0;
   }
 
   // Second-order Stokes elevation at distance x from the mean paddle position (no ramp).
