@@ -74,7 +74,16 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/solver/motion.cpp
   ${CMAKE_SOURCE_DIR}/src/app/commands.cpp
 )
-add_library(shoal_core ${SHOAL_CORE_SOURCES})
+if(SHOAL_CUDA)
+  find_package(CUDAToolkit REQUIRED)
+  set(SHOAL_BACKEND_SOURCES
+    ${CMAKE_SOURCE_DIR}/src/backends/cuda/cuda_backend.cu
+    ${CMAKE_SOURCE_DIR}/src/backends/cuda/kernels.cu
+    ${CMAKE_SOURCE_DIR}/src/backends/cuda/gpu_cell_list.cu)
+else()
+  set(SHOAL_BACKEND_SOURCES ${CMAKE_SOURCE_DIR}/src/backends/cuda/no_cuda.cpp)
+endif()
+add_library(shoal_core ${SHOAL_CORE_SOURCES} ${SHOAL_BACKEND_SOURCES})
 target_include_directories(shoal_core PUBLIC include src)
 target_link_libraries(shoal_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 OpenMP::OpenMP_CXX)
 target_include_directories(shoal_core PRIVATE ${HDF5_INCLUDE_DIRS})
@@ -86,10 +95,8 @@ if(SHOAL_NATIVE)
 endif()
 
 if(SHOAL_CUDA)
-  # Device compilation of every physics term header: the CUDA backend calls these same functions.
-  add_library(shoal_device_terms STATIC src/backends/cuda/device_terms.cu)
-  target_include_directories(shoal_device_terms PUBLIC include src)
-  target_compile_options(shoal_device_terms PRIVATE ${SHOAL_WARNINGS})
+  target_link_libraries(shoal_core PUBLIC CUDA::cudart)
+  target_compile_definitions(shoal_core PUBLIC SHOAL_HAS_CUDA=1)
 endif()
 
 add_executable(shoal src/app/main.cpp)

@@ -37,6 +37,10 @@ shoal_test(test_unit_shifting unit unit/test_shifting.cpp)
 shoal_test(test_regression_still_water regression regression/test_still_water.cpp)
 shoal_test(test_regression_dam_break regression regression/test_dam_break.cpp)
 shoal_test_shared_run(test_regression_piston_waves regression regression/test_piston_waves.cpp)
+if(SHOAL_CUDA)
+  # Built (and so compiled with warnings as errors) wherever nvcc is; run on a GPU machine: ctest -L cuda.
+  shoal_test(test_cuda_backend cuda cuda/test_cuda_backend.cpp)
+endif()
 
 # The output opens in a real reader (pyvista/VTK, offscreen): tools/check_xdmf.py.
 find_program(SHOAL_VENV_PYTHON NAMES python3 PATHS ${CMAKE_SOURCE_DIR}/.venv/bin NO_DEFAULT_PATH)

@@ -39,7 +39,7 @@ CommandLine parse(const std::vector<std::string>& args) {
     else if (a == "--set") cl.overrides.push_back(parse_override(value()));
     else if (a == "--backend") cl.overrides.push_back({"backend", value()});
     else if (a == "--threads") cl.overrides.push_back({"threads", value()});
-    else if (a == "--gpu") { value(); usage_error("--gpu needs the CUDA backend, which this build does not have"); }
+    else if (a == "--gpu") cl.overrides.push_back({"gpu", value()});
     else if (a == "--quiet" || a == "-q") cl.quiet = true;
     else if (a == "--markdown") cl.markdown = true;
     else if (a == "--max-steps") {
@@ -122,7 +122,7 @@ int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
 }  // namespace
 
 std::string usage() {
-  return "usage: shoal run CASE.xml [-o DIR] [--set key=value]... [--threads N] [--backend cpu] [--quiet] [--max-steps N]\n"
+  return "usage: shoal run CASE.xml [-o DIR] [--set key=value]... [--threads N] [--backend cpu|cuda] [--gpu N] [--quiet] [--max-steps N]\n"
          "       shoal check CASE.xml [--set key=value]...\n"
          "       shoal params [--markdown]\n"
          "       shoal version\n"

@@ -70,6 +70,7 @@ std::vector<ParamDef> build_table() {
       // --- run ---
       {"backend", P::Enum, "cpu", 0, kInf, "-", "Where the run executes.", {{"cpu", 0}, {"cuda", 1}}},
       {"threads", P::Int, "0", 0, 4096, "-", "OpenMP threads for the CPU backend (0 = all cores).", {}},
+      {"gpu", P::Int, "0", 0, 64, "-", "CUDA device index for backend=cuda (as nvidia-smi numbers them).", {}},
   };
   return t;
 }

@@ -6,19 +6,25 @@
 
 namespace shoal {
 
+GridGeometry make_grid(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor) {
+  const double cell_size = support / divisor;
+  GridGeometry g;
+  g.origin = min;
+  g.inv_cell = 1.0 / cell_size;
+  const auto n = [&](double len) { return std::max(1, int(std::ceil(len / cell_size))); };
+  g.nx = n(max.x - min.x);
+  g.ny = dim == 2 ? 1 : n(max.y - min.y);
+  g.nz = n(max.z - min.z);
+  if (dim == 2) g.origin.y = 0;
+  const double cells = double(g.nx) * g.ny * g.nz;
+  if (cells > 2e9) throw std::length_error("the cell grid would have more than 2e9 cells");
+  return g;
+}
+
 void CellList::configure(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor) {
   dim_ = dim;
   span_ = divisor;
-  const double cell_size = support / divisor;
-  geo_.origin = min;
-  geo_.inv_cell = 1.0 / cell_size;
-  const auto n = [&](double len) { return std::max(1, int(std::ceil(len / cell_size))); };
-  geo_.nx = n(max.x - min.x);
-  geo_.ny = dim == 2 ? 1 : n(max.y - min.y);
-  geo_.nz = n(max.z - min.z);
-  if (dim == 2) geo_.origin.y = 0;
-  const double cells = double(geo_.nx) * geo_.ny * geo_.nz;
-  if (cells > 2e9) throw std::length_error("the cell grid would have more than 2e9 cells");
+  geo_ = make_grid(min, max, support, dim, divisor);
   begin_.assign(geo_.cell_count() + 1, 0);
 }
 

@@ -8,6 +8,9 @@
 
 namespace shoal {
 
+// Cells of size support/divisor covering [min, max] (one cell along y in 2D).
+GridGeometry make_grid(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor);
+
 class CellList {
  public:
   // Cells covering [min, max] for a search radius `support`: cells of size support/divisor, searched
@@ -23,19 +26,12 @@ class CellList {
   int dim() const { return dim_; }
 
   // Calls f(first, last) for each row of neighbouring cells of position p (particles [first, last)).
+  int span() const { return span_; }
+
+  // Calls f(first, last) for each row of neighbouring cells of position p (particles [first, last)).
   template <class F>
   void for_each_neighbour_range(const Vec3d& p, F&& f) const {
-    const int x = geo_.cx(p), y = geo_.cy(p), z = geo_.cz(p);
-    const int s = span_;
-    const int x0 = x > s ? x - s : 0, x1 = x + s < geo_.nx ? x + s : geo_.nx - 1;
-    const int y0 = y > s ? y - s : 0, y1 = y + s < geo_.ny ? y + s : geo_.ny - 1;
-    const int z0 = z > s ? z - s : 0, z1 = z + s < geo_.nz ? z + s : geo_.nz - 1;
-    for (int zz = z0; zz <= z1; ++zz)
-      for (int yy = y0; yy <= y1; ++yy) {
-        const std::uint32_t first = begin_[geo_.index(x0, yy, zz)];
-        const std::uint32_t last = begin_[geo_.index(x1, yy, zz) + 1];
-        if (first < last) f(first, last);
-      }
+    for_each_neighbour_row(geo_, span_, begin_.data(), p, f);
   }
 
  private:

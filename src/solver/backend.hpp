@@ -34,6 +34,12 @@ struct InvalidParticle {
   real rho = 0;
 };
 
+// Mean seconds per call of the two parts of an interaction (benchmarks only).
+struct InteractionTimes {
+  double sort_s = 0;    // cell list and reordering of the particle arrays
+  double forces_s = 0;  // equation of state and the force pass
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -60,9 +66,20 @@ class Backend {
   virtual void apply_damping(double dt) = 0;
   // Puts back the state from before the last step (after a failure, so that it can be written).
   virtual void rewind_last_step() = 0;
+  // Runs `repeats` interactions on the current state and times their parts (for bench/, not the solver).
+  virtual InteractionTimes time_interaction(int repeats) = 0;
+  // Throws std::runtime_error (saying how much is needed and available) when `particles` cannot fit the
+  // backend's memory. The host memory is checked by the Simulation before particles are generated.
+  virtual void check_capacity(std::size_t particles) const { (void)particles; }
 };
 
 std::unique_ptr<Backend> make_cpu_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,
                                           const Vec3d& domain_min, const Vec3d& domain_max);
+
+// The CUDA backend (GPU setup.run.gpu). Throws std::runtime_error when this build has no CUDA backend or
+// no usable GPU is present; the message says which.
+std::unique_ptr<Backend> make_cuda_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,
+                                           const Vec3d& domain_min, const Vec3d& domain_max);
+bool cuda_backend_compiled();
 
 }  // namespace shoal

@@ -88,6 +88,7 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   r.time_out = p.number("TimeOut");
   r.backend = BackendKind(p.integer("backend"));
   r.threads = p.integer("threads");
+  r.gpu = p.integer("gpu");
   return s;
 }
 

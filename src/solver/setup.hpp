@@ -44,6 +44,7 @@ struct RunSettings {
   double time_max = 0, time_out = 0;
   BackendKind backend = BackendKind::Cpu;
   int threads = 0;
+  int gpu = 0;  // CUDA device index
 };
 
 struct SimulationSetup {

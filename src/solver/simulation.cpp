@@ -69,16 +69,30 @@ Simulation::Simulation(CaseSpec spec) : spec_(std::move(spec)), setup_(make_setu
   const double margin = c.support();
   grid_min_ = grid_min_ - Vec3d(margin, c.dim == 3 ? margin : 0, margin);
   grid_max_ = grid_max_ + Vec3d(margin, c.dim == 3 ? margin : 0, margin);
-  if (setup_.run.backend == BackendKind::Cuda)
-    throw CaseError(spec_.params.value("backend").origin, 0, "parameter 'backend'",
-                    "this build of Shoal has no CUDA backend yet", "use backend=cpu");
-  backend_ = make_cpu_backend(setup_, grid_min_, grid_max_, dom.min, dom.max);
+  if (setup_.run.backend == BackendKind::Cuda) {
+    try {
+      backend_ = make_cuda_backend(setup_, grid_min_, grid_max_, dom.min, dom.max);
+      backend_->check_capacity(initial_.size());
+    } catch (const std::runtime_error& e) {
+      throw CaseError(spec_.params.value("backend").origin, 0, "parameter 'backend'", e.what(),
+                      cuda_backend_compiled() ? "use backend=cpu, a larger dp, or --gpu N for another card"
+                                              : "use backend=cpu, or rebuild on a machine with nvcc (SHOAL_CUDA=ON)");
+    }
+  } else {
+    backend_ = make_cpu_backend(setup_, grid_min_, grid_max_, dom.min, dom.max);
+  }
   current_ = initial_;
 }
 
 Simulation::~Simulation() = default;
 
 std::string Simulation::backend_name() const { return backend_->name(); }
+
+InteractionTimes Simulation::time_interaction(int repeats) {
+  backend_->upload(initial_);
+  backend_->time_interaction(1);  // warm-up: allocations, first launches
+  return backend_->time_interaction(repeats);
+}
 std::size_t Simulation::backend_memory_bytes() const { return backend_->memory_bytes(); }
 
 RunSummary Simulation::run(const RunOptions& opt) {

@@ -52,6 +52,8 @@ class Simulation {
   std::string backend_name() const;
 
   RunSummary run(const RunOptions& options);
+  // Benchmarks: uploads the initial particles and times `repeats` interactions (sort, forces) on them.
+  InteractionTimes time_interaction(int repeats);
 
  private:
   CaseSpec spec_;

@@ -67,7 +67,8 @@ TEST(Cli, BadInputsExitTwoWithFileAndLine) {
       {"memory", write_case("f.xml", kGood) + " --set dp=1e-6", "the case needs about"},
       {"usage", "--frobnicate", "error: usage: unknown command '--frobnicate'"},
       {"bad-option", write_case("g.xml", kGood) + " --bogus", "unknown option '--bogus'"},
-      {"no-cuda", write_case("h.xml", kGood) + " --backend cuda", "no CUDA backend"},
+      // Whatever the build: without CUDA, without a GPU, or with GPUs but not 63 of them.
+      {"no-gpu", write_case("h.xml", kGood) + " --backend cuda --gpu 63", "parameter 'backend': "},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

@@ -6,12 +6,14 @@
 #define SHOAL_CELL_DIVISOR 2
 #endif
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
+#include "backends/common/term_selection.hpp"
+#include "backends/common/stage_setup.hpp"
 #include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
-#include "shoal/physics/integrators.hpp"
 #include "solver/backend.hpp"
 
 namespace shoal {
@@ -20,10 +22,10 @@ namespace {
 
 using ForcesFn = StepMaxima (*)(const void* terms, const CellList&, const InteractionInput&, const InteractionOutput&);
 
-template <class K, class V, class D, class S>
+template <class Terms>
 StepMaxima forces_entry(const void* terms, const CellList& cells, const InteractionInput& in,
                         const InteractionOutput& out) {
-  return compute_forces(*static_cast<const ForceTerms<K, V, D, S>*>(terms), cells, in, out);
+  return compute_forces(*static_cast<const Terms*>(terms), cells, in, out);
 }
 
 // Owns the ForceTerms object of the selected combination and the matching loop.
@@ -34,73 +36,12 @@ struct ForceKernel {
   bool shifting = false;
 };
 
-template <class K, class V, class D, class S>
-ForceKernel make_terms(const SimulationSetup& s, const K& kernel, const V& visco, const D& diffusion, const S& shifting) {
-  auto terms = std::make_shared<ForceTerms<K, V, D, S>>();
-  const Constants& c = s.constants;
-  terms->kernel = kernel;
-  terms->viscosity = visco;
-  terms->diffusion = diffusion;
-  terms->shifting = shifting;
-  terms->support2 = real(c.support() * c.support());
-  terms->eta2 = real(c.eta2());
-  terms->mass_fluid = real(c.mass_fluid);
-  terms->mass_bound = real(c.mass_bound);
-  terms->two_d = c.dim == 2;
-  return {terms, &forces_entry<K, V, D, S>,
-          std::string(name_of(s.formulation.kernel)) + " + " + V::name + " + " + D::name + " + " + S::name,
-          S::active};
-}
-
-// The last level of the dispatch: shifting on or off.
-template <class K, class V, class D>
-ForceKernel make_kernel(const SimulationSetup& s, const K& kernel, const V& visco, const D& diffusion) {
-  if (s.formulation.shifting == 0) return make_terms(s, kernel, visco, diffusion, NoShifting{});
-  StandardShifting shift;
-  shift.mode = s.formulation.shifting;
-  return make_terms(s, kernel, visco, diffusion, shift);
-}
-
-template <class K, class V>
-ForceKernel select_diffusion(const SimulationSetup& s, const K& k, const V& v) {
-  const Constants& c = s.constants;
-  const real d2hc0 = real(s.formulation.diffusion_delta * 2.0 * c.h * c.c0);
-#ifdef SHOAL_NO_DENSITY_DIFFUSION_CODE
-  if (s.formulation.diffusion != DiffusionKind::None)
-    throw std::invalid_argument("this benchmark build has no density diffusion code");
-  return make_kernel(s, k, v, NoDiffusion{});
-#endif
-  switch (s.formulation.diffusion) {
-    case DiffusionKind::None: return make_kernel(s, k, v, NoDiffusion{});
-    case DiffusionKind::Molteni: return make_kernel(s, k, v, MolteniColagrossi2009{d2hc0});
-    case DiffusionKind::Fourtakas:
-      return make_kernel(s, k, v, Fourtakas2019{d2hc0, HydrostaticDensity(c.rho0, std::abs(c.gravity.z), c.b, c.gamma)});
-    case DiffusionKind::FourtakasFull:
-      return make_kernel(s, k, v,
-                         Fourtakas2019Full{d2hc0, HydrostaticDensity(c.rho0, std::abs(c.gravity.z), c.b, c.gamma)});
-  }
-  throw std::logic_error("unknown density diffusion");
-}
-
-template <class K>
-ForceKernel select_viscosity(const SimulationSetup& s, const K& k) {
-  const Formulation& f = s.formulation;
-  if (f.visco == ViscoKind::Artificial) {
-    ArtificialViscosity v;
-    v.alpha_c0_h = real(f.visco_value * s.constants.c0 * s.constants.h);
-    v.bound_factor = real(f.visco_bound_factor);
-    return select_diffusion(s, k, v);
-  }
-  LaminarViscosity v;
-  v.nu = real(f.visco_value);
-  v.bound_factor = real(f.visco_bound_factor);
-  return select_diffusion(s, k, v);
-}
-
 ForceKernel select_forces(const SimulationSetup& s) {
-  const Constants& c = s.constants;
-  if (s.formulation.kernel == KernelKind::Wendland) return select_viscosity(s, WendlandC2(c.h, c.dim));
-  return select_viscosity(s, CubicSpline(c.h, c.dim));
+  return with_force_terms(s, [&](const auto& terms) {
+    using Terms = std::decay_t<decltype(terms)>;
+    return ForceKernel{std::make_shared<Terms>(terms), &forces_entry<Terms>, describe(s, terms),
+                       Terms::ShiftingType::active};
+  });
 }
 
 template <class T>
@@ -117,17 +58,11 @@ class CpuBackend final : public Backend {
   static constexpr int kCellDivisor = SHOAL_CELL_DIVISOR;
   CpuBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
              const Vec3d& domain_max)
-      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0), domain_min_(domain_min),
-        domain_max_(domain_max), forces_(select_forces(s)) {
+      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0), forces_(select_forces(s)) {
     if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
     cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim, kCellDivisor);
-    gravity_ = Vec3f(s.constants.gravity);
-    shift_law_.coef = real(s.formulation.shift_coef);
-    shift_law_.lind = s.formulation.shift_lind;
-    shift_law_.h = real(s.constants.h);
-    shift_law_.tfs = real(s.formulation.shift_tfs);
-    shift_law_.dim = real(s.constants.dim);
-    shift_law_.max_step = real(0.1 * s.constants.dp);
+    shift_law_ = make_shift_law(s);
+    limits_ = make_limits(s, domain_min, domain_max);
   }
 
   std::string name() const override {
@@ -160,6 +95,10 @@ class CpuBackend final : public Backend {
 
   StepMaxima interact() override {
     sort_by_cell();
+    return forces_only();
+  }
+
+  StepMaxima forces_only() {
     const long n = long(size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
@@ -173,85 +112,52 @@ class CpuBackend final : public Backend {
 
   void symplectic_predictor(double dt) override {
     pos0_ = pos_; vel0_ = vel_; rho0_ = rho_;
-    const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const stage::Params p = params(dt);
     const long n = long(size());
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      if (type_[i] == kFluid) {
-        const auto s = integrate::symplectic_predictor({pos_[i], vel_[i], rho_[i]}, ace_[i], drho_[i], gravity_, rdt);
-        pos_[i] = s.pos; vel_[i] = s.vel; rho_[i] = s.rho;
-      } else {
-        rho_[i] = integrate::clamp_wall_density(rho_[i] + real(0.5) * rdt * drho_[i], rho0);
-      }
-    }
+    for (long i = 0; i < n; ++i) stage::predictor(type_[i], pos_[i], vel_[i], rho_[i], ace_[i], drho_[i], p);
     predicted_ = true;
   }
 
   void symplectic_corrector(double dt) override {
     if (!predicted_) throw std::logic_error("corrector without predictor");
-    const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const stage::Params p = params(dt);
     const bool shifting = forces_.shifting;
     const long n = long(size());
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      if (type_[i] == kFluid) {
-        // Standard shifting in the corrector, with the predicted velocity and the full step (as DualSPHysics).
-        const Vec3f shift = shifting ? shift_law_.displacement(shift_[i], norm(vel_[i]), rdt) : Vec3f();
-        const auto s = integrate::symplectic_corrector({pos0_[i], vel0_[i], rho0_[i]}, ace_[i], drho_[i], rho_[i],
-                                                       gravity_, rdt);
-        pos_[i] = s.pos + Vec3d(shift); vel_[i] = s.vel; rho_[i] = s.rho;
-      } else {
-        rho_[i] = integrate::clamp_wall_density(integrate::symplectic_density(rho0_[i], rho_[i], drho_[i], rdt), rho0);
-      }
-    }
+    for (long i = 0; i < n; ++i)
+      stage::corrector(type_[i], pos0_[i], vel0_[i], rho0_[i], pos_[i], vel_[i], rho_[i], ace_[i], drho_[i],
+                       shifting ? &shift_[i] : nullptr, shift_law_, p);
     predicted_ = false;
   }
 
   void verlet_step(double dt, bool euler) override {
-    const real rdt = real(dt), rho0 = real(setup_.constants.rho0);
+    const stage::Params p = params(dt);
     const bool shifting = forces_.shifting;
     const long n = long(size());
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      const integrate::FluidState prev{pos_[i], vel_prev_[i], rho_prev_[i]};
-      const integrate::FluidState cur{pos_[i], vel_[i], rho_[i]};
-      pos_prev_[i] = pos_[i];
-      vel_prev_[i] = vel_[i];
-      rho_prev_[i] = rho_[i];
-      const auto s = integrate::verlet(prev, cur, ace_[i], drho_[i], gravity_, rdt, euler);
-      if (type_[i] == kFluid) {
-        const Vec3f shift = shifting ? shift_law_.displacement(shift_[i], norm(cur.vel), rdt) : Vec3f();
-        pos_[i] = s.pos + Vec3d(shift); vel_[i] = s.vel; rho_[i] = s.rho;
-      } else {
-        rho_[i] = integrate::clamp_wall_density(s.rho, rho0);
-      }
-    }
+    for (long i = 0; i < n; ++i)
+      stage::verlet(type_[i], pos_[i], vel_[i], rho_[i], pos_prev_[i], vel_prev_[i], rho_prev_[i], ace_[i], drho_[i],
+                    shifting ? &shift_[i] : nullptr, shift_law_, p, euler);
   }
 
   InvalidParticle exclude_invalid(double time, long step, std::vector<ExcludedParticle>& excluded) override {
-    const double lo = setup_.formulation.rho_out_min, hi = setup_.formulation.rho_out_max;
-    const bool two_d = setup_.constants.dim == 2;
     const std::size_t n = size();
     const long ln = long(n);
     long first_bad = ln, flagged = 0;
     // Parallel scan (the common case: nothing to do), then a serial pass only when something was found.
 #pragma omp parallel for schedule(static) reduction(min : first_bad) reduction(+ : flagged)
     for (long i = 0; i < ln; ++i) {
-      const Vec3d& p = pos_[i];
-      const Vec3f& v = vel_[i];
-      const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(v.x) &&
-                          std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(rho_[i]);
-      if (!finite) first_bad = std::min(first_bad, i);
-      else if (type_[i] == kFluid && outside(i, lo, hi, two_d)) ++flagged;
+      if (!stage::finite_state(pos_[i], vel_[i], rho_[i])) first_bad = std::min(first_bad, i);
+      else if (type_[i] == kFluid && limits_.outside(pos_[i], rho_[i])) ++flagged;
     }
     if (first_bad < ln) return {true, id_[first_bad], pos_[first_bad], vel_[first_bad], rho_[first_bad]};
     if (flagged == 0) return {};
     std::size_t removed = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      if (type_[i] != kFluid || !outside(long(i), lo, hi, two_d)) continue;
-      const bool out_rho = rho_[i] < lo || rho_[i] > hi;
-      excluded.push_back({id_[i], pos_[i], vel_[i], rho_[i], out_rho ? ExclusionReason::Density : ExclusionReason::Position,
-                          time, step});
+      if (type_[i] != kFluid || !limits_.outside(pos_[i], rho_[i])) continue;
+      excluded.push_back({id_[i], pos_[i], vel_[i], rho_[i],
+                          limits_.density_out(rho_[i]) ? ExclusionReason::Density : ExclusionReason::Position, time, step});
       type_[i] = kExcludedMark;
       ++removed;
     }
@@ -289,14 +195,25 @@ class CpuBackend final : public Backend {
     }
   }
 
+  InteractionTimes time_interaction(int repeats) override {
+    using clock = std::chrono::steady_clock;
+    double sort_s = 0, force_s = 0;
+    for (int r = 0; r < repeats; ++r) {
+      const auto t0 = clock::now();
+      sort_by_cell();
+      const auto t1 = clock::now();
+      forces_only();
+      const auto t2 = clock::now();
+      sort_s += std::chrono::duration<double>(t1 - t0).count();
+      force_s += std::chrono::duration<double>(t2 - t1).count();
+    }
+    return {sort_s / repeats, force_s / repeats};
+  }
+
  private:
   static constexpr std::uint8_t kExcludedMark = 255;
 
-  bool outside(long i, double lo, double hi, bool two_d) const {
-    const Vec3d& p = pos_[i];
-    return rho_[i] < lo || rho_[i] > hi || p.x < domain_min_.x || p.x > domain_max_.x || p.z < domain_min_.z ||
-           p.z > domain_max_.z || (!two_d && (p.y < domain_min_.y || p.y > domain_max_.y));
-  }
+  stage::Params params(double dt) const { return make_stage_params(setup_, dt); }
 
   void sort_by_cell() {
     cells_.build(pos_, order_);
@@ -337,8 +254,6 @@ class CpuBackend final : public Backend {
 
   SimulationSetup setup_;
   TaitEos eos_;
-  Vec3d domain_min_, domain_max_;
-  Vec3f gravity_;
   ForceKernel forces_;
   CellList cells_;
   std::vector<Vec3d> pos_, pos0_, pos_prev_, origin_, scratch_d3_;
@@ -350,6 +265,7 @@ class CpuBackend final : public Backend {
   bool has_bodies_ = false;
   std::vector<ShiftAccum> shift_;
   ShiftLaw shift_law_;
+  stage::Limits limits_;
 };
 
 }  // namespace

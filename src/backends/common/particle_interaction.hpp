@@ -1,0 +1,118 @@
+// The per-pair sum of the force interaction, written once for both backends: the CPU loop (OpenMP over
+// particles) and the CUDA kernel (one thread per particle) each gather a particle's neighbours and call
+// add_neighbour() for every candidate, then finish(). Terms are template parameters: an unused one is an
+// empty type and compiles to nothing.
+#pragma once
+#include <cstdint>
+
+#include "shoal/physics/continuity.hpp"
+#include "shoal/physics/density_diffusion.hpp"
+#include "shoal/physics/kernels.hpp"
+#include "shoal/physics/pressure_gradient.hpp"
+#include "shoal/physics/shifting.hpp"
+#include "shoal/physics/viscosity.hpp"
+#include "solver/particles.hpp"
+
+namespace shoal {
+
+template <class Kernel, class Viscosity, class Diffusion, class Shifting = NoShifting>
+struct ForceTerms {
+  using KernelType = Kernel;
+  using ShiftingType = Shifting;
+  Kernel kernel;
+  Viscosity viscosity;
+  Diffusion diffusion;
+  Shifting shifting;
+  real support2 = 0, eta2 = 0, mass_fluid = 0, mass_bound = 0;
+  bool two_d = true;
+};
+
+SHOAL_HD inline real hd_max(real a, real b) { return a > b ? a : b; }
+
+// What particle a brings to each of its pairs.
+struct PairSide {
+  Vec3d pos;
+  Vec3f vel;
+  real rho = 0, press = 0, inv_rho = 0, tensile = 0;
+  bool fluid = true;
+};
+
+// Running sums of particle a over its neighbours.
+struct PairSums {
+  Vec3f ace;
+  real div_sum = 0;
+  real visc_dt = 0;
+  DiffusionAccum diff;
+  ShiftAccum shift;
+};
+
+// The result for particle a: SPH acceleration (without gravity), d rho/dt, shifting sums and the
+// per-particle maxima the time step needs.
+struct PairResult {
+  Vec3f ace;
+  real drho = 0;
+  ShiftAccum shift;
+  real ace_norm = 0, vel_norm = 0, visc_dt = 0;
+};
+
+template <class Terms>
+SHOAL_HD inline PairSide make_side(const Terms& t, const Vec3d& pos, const Vec3f& vel, real rho, real press,
+                                   real inv_rho, std::uint8_t type) {
+  PairSide a;
+  a.pos = pos; a.vel = vel; a.rho = rho; a.press = press; a.inv_rho = inv_rho; a.fluid = type == kFluid;
+  if constexpr (Terms::KernelType::has_tensile_correction) a.tensile = Terms::KernelType::tensile_r(press, rho);
+  (void)t;
+  return a;
+}
+
+// One candidate neighbour b (the caller need not filter by distance: this does).
+template <class Terms>
+SHOAL_HD inline void add_neighbour(const Terms& t, const PairSide& a, PairSums& s, const Vec3d& pos_b,
+                                   const Vec3f& vel_b, real rho_b, real press_b, real inv_rho_b, std::uint8_t type_b) {
+  const Vec3f r(a.pos - pos_b);  // difference in double, then rounded: exact to float anywhere in the domain
+  const real r2 = norm2(r);
+  if (r2 > t.support2 || r2 < real(1e-18)) return;
+  const bool wall_b = type_b != kFluid;
+  if (!a.fluid && wall_b) return;  // walls see only fluid
+  const real dist = std::sqrt(r2);
+  const Vec3f grad_w = r * t.kernel.grad_factor(dist);
+  const Vec3f vel_ab = a.vel - vel_b;
+  const real mass_b = wall_b ? t.mass_bound : t.mass_fluid;
+  const real volume_b = mass_b * inv_rho_b;
+  const real inv_r2_eta2 = real(1) / (r2 + t.eta2);
+  s.div_sum += continuity::pair(volume_b, vel_ab, grad_w);
+  s.visc_dt = hd_max(s.visc_dt, dot(vel_ab, r) * inv_r2_eta2);
+  if (!a.fluid) return;
+
+  real coef = pressure_gradient::symmetric_coef(a.press, press_b, a.inv_rho, inv_rho_b);
+  if constexpr (Terms::KernelType::has_tensile_correction)
+    coef += t.kernel.tensile_f4(dist) * (a.tensile + Terms::KernelType::tensile_r(press_b, rho_b));
+  s.ace -= grad_w * (mass_b * coef);
+  s.ace += t.viscosity.pair(r, inv_r2_eta2, vel_ab, a.rho, rho_b, mass_b, grad_w, wall_b);
+#ifndef SHOAL_NO_DENSITY_DIFFUSION_CODE  // defined only by the benchmark build that proves "off costs nothing"
+  t.diffusion.pair(s.diff, a.rho, rho_b, volume_b, dot(r, grad_w) * inv_r2_eta2, r.z, real(0), wall_b);
+#endif
+  if constexpr (Terms::ShiftingType::active)
+    t.shifting.pair(s.shift, volume_b, grad_w, dot(r, grad_w), wall_b, type_b == kFixedBound);
+}
+
+template <class Terms>
+SHOAL_HD inline PairResult finish(const Terms& t, const PairSide& a, const PairSums& s) {
+  PairResult out;
+  Vec3f ace = s.ace;
+  if (t.two_d) ace.y = 0;
+  out.ace = a.fluid ? ace : Vec3f();
+  out.drho = a.rho * s.div_sum;
+#ifndef SHOAL_NO_DENSITY_DIFFUSION_CODE
+  if (a.fluid) out.drho += diffusion_result(s.diff);
+#endif
+  out.shift = s.shift;
+  out.visc_dt = s.visc_dt;
+  if (a.fluid) {
+    out.ace_norm = norm(out.ace);
+    out.vel_norm = norm(a.vel);
+  }
+  return out;
+}
+
+}  // namespace shoal

@@ -1,0 +1,37 @@
+// Host-side construction of the per-particle stage parameters from a SimulationSetup (both backends).
+#pragma once
+#include "backends/common/particle_stages.hpp"
+#include "solver/setup.hpp"
+
+namespace shoal {
+
+inline ShiftLaw make_shift_law(const SimulationSetup& s) {
+  ShiftLaw law;
+  law.coef = real(s.formulation.shift_coef);
+  law.lind = s.formulation.shift_lind;
+  law.h = real(s.constants.h);
+  law.tfs = real(s.formulation.shift_tfs);
+  law.dim = real(s.constants.dim);
+  law.max_step = real(0.1 * s.constants.dp);
+  return law;
+}
+
+inline stage::Limits make_limits(const SimulationSetup& s, const Vec3d& domain_min, const Vec3d& domain_max) {
+  stage::Limits l;
+  l.rho_min = real(s.formulation.rho_out_min);
+  l.rho_max = real(s.formulation.rho_out_max);
+  l.min = domain_min;
+  l.max = domain_max;
+  l.two_d = s.constants.dim == 2;
+  return l;
+}
+
+inline stage::Params make_stage_params(const SimulationSetup& s, double dt) {
+  stage::Params p;
+  p.dt = real(dt);
+  p.rho0 = real(s.constants.rho0);
+  p.gravity = Vec3f(s.constants.gravity);
+  return p;
+}
+
+}  // namespace shoal

@@ -1,0 +1,96 @@
+// From the run-time formulation (XML keys Kernel, ViscoTreatment, DensityDT, Shifting) to one compiled
+// combination of term types: with_force_terms(setup, f) builds the ForceTerms of the selected
+// combination and calls f(terms). f is a generic lambda; each backend instantiates its own loop for every
+// combination (so a term that is off is not in the loop at all) and returns a handle of one type.
+#pragma once
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "backends/common/particle_interaction.hpp"
+#include "solver/setup.hpp"
+
+namespace shoal {
+
+namespace term_selection_detail {
+
+template <class F, class K, class V, class D, class S>
+auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, const D& diffusion, const S& shifting) {
+  ForceTerms<K, V, D, S> terms;
+  const Constants& c = s.constants;
+  terms.kernel = kernel;
+  terms.viscosity = visco;
+  terms.diffusion = diffusion;
+  terms.shifting = shifting;
+  terms.support2 = real(c.support() * c.support());
+  terms.eta2 = real(c.eta2());
+  terms.mass_fluid = real(c.mass_fluid);
+  terms.mass_bound = real(c.mass_bound);
+  terms.two_d = c.dim == 2;
+  return f(terms);
+}
+
+template <class F, class K, class V, class D>
+auto with_shifting(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d) {
+  if (s.formulation.shifting == 0) return build(s, f, k, v, d, NoShifting{});
+  StandardShifting shift;
+  shift.mode = s.formulation.shifting;
+  return build(s, f, k, v, d, shift);
+}
+
+template <class F, class K, class V>
+auto with_diffusion(const SimulationSetup& s, F&& f, const K& k, const V& v) {
+  const Constants& c = s.constants;
+  const real d2hc0 = real(s.formulation.diffusion_delta * 2.0 * c.h * c.c0);
+#ifdef SHOAL_NO_DENSITY_DIFFUSION_CODE
+  if (s.formulation.diffusion != DiffusionKind::None)
+    throw std::invalid_argument("this benchmark build has no density diffusion code");
+  return with_shifting(s, f, k, v, NoDiffusion{});
+#else
+  const HydrostaticDensity hydro(c.rho0, std::abs(c.gravity.z), c.b, c.gamma);
+  switch (s.formulation.diffusion) {
+    case DiffusionKind::None: return with_shifting(s, f, k, v, NoDiffusion{});
+    case DiffusionKind::Molteni: return with_shifting(s, f, k, v, MolteniColagrossi2009{d2hc0});
+    case DiffusionKind::Fourtakas: return with_shifting(s, f, k, v, Fourtakas2019{d2hc0, hydro});
+    case DiffusionKind::FourtakasFull: return with_shifting(s, f, k, v, Fourtakas2019Full{d2hc0, hydro});
+  }
+  throw std::logic_error("unknown density diffusion");
+#endif
+}
+
+template <class F, class K>
+auto with_viscosity(const SimulationSetup& s, F&& f, const K& k) {
+  const Formulation& fm = s.formulation;
+  if (fm.visco == ViscoKind::Artificial) {
+    ArtificialViscosity v;
+    v.alpha_c0_h = real(fm.visco_value * s.constants.c0 * s.constants.h);
+    v.bound_factor = real(fm.visco_bound_factor);
+    return with_diffusion(s, f, k, v);
+  }
+  LaminarViscosity v;
+  v.nu = real(fm.visco_value);
+  v.bound_factor = real(fm.visco_bound_factor);
+  return with_diffusion(s, f, k, v);
+}
+
+}  // namespace term_selection_detail
+
+template <class F>
+auto with_force_terms(const SimulationSetup& s, F&& f) {
+  const Constants& c = s.constants;
+  if (s.formulation.kernel == KernelKind::Wendland)
+    return term_selection_detail::with_viscosity(s, f, WendlandC2(c.h, c.dim));
+  return term_selection_detail::with_viscosity(s, f, CubicSpline(c.h, c.dim));
+}
+
+// "kernel + viscosity + diffusion + shifting", for the log.
+template <class Terms>
+std::string describe(const SimulationSetup& s, const Terms& t) {
+  (void)t;
+  using T = std::decay_t<decltype(t)>;
+  return std::string(name_of(s.formulation.kernel)) + " + " + decltype(T::viscosity)::name + " + " +
+         decltype(T::diffusion)::name + " + " + decltype(T::shifting)::name;
+}
+
+}  // namespace shoal

@@ -1,0 +1,348 @@
+// CUDA backend: device arrays for the fields the active terms need, the GPU cell list, the force kernel
+// of the selected term combination, and the integration stages. Host <-> device copies happen only when
+// the solver downloads (output steps, gauges) and for the few scalars each step needs (time-step
+// maxima, the invalid-particle scan).
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "backends/common/stage_setup.hpp"
+#include "backends/common/term_selection.hpp"
+#include "backends/cuda/gpu_cell_list.cuh"
+#include "backends/cuda/kernels.cuh"
+#include "neighbours/cell_list.hpp"
+#include "solver/backend.hpp"
+
+#ifndef SHOAL_CELL_DIVISOR
+#define SHOAL_CELL_DIVISOR 2
+#endif
+
+namespace shoal {
+
+namespace {
+
+using cuda::blocks_for;
+using cuda::check;
+using cuda::DeviceArray;
+using cuda::kThreads;
+
+using LaunchFn = void (*)(const void* terms, const cuda::DeviceGrid&, const InteractionInput&,
+                          const InteractionOutput&, unsigned* maxima);
+
+template <class Terms>
+void launch_forces(const void* terms, const cuda::DeviceGrid& grid, const InteractionInput& in,
+                   const InteractionOutput& out, unsigned* maxima) {
+  cuda::forces_kernel<Terms><<<blocks_for(in.n), kThreads>>>(*static_cast<const Terms*>(terms), grid, in, out, maxima);
+}
+
+struct DeviceForces {
+  std::shared_ptr<void> terms;
+  LaunchFn launch = nullptr;
+  std::string description;
+  bool shifting = false;
+};
+
+DeviceForces select_device_forces(const SimulationSetup& s) {
+  return with_force_terms(s, [&](const auto& terms) {
+    using Terms = std::decay_t<decltype(terms)>;
+    return DeviceForces{std::make_shared<Terms>(terms), &launch_forces<Terms>, describe(s, terms),
+                        Terms::ShiftingType::active};
+  });
+}
+
+template <class T>
+void permute(DeviceArray<T>& a, DeviceArray<T>& scratch, const DeviceArray<std::uint32_t>& order) {
+  const std::uint32_t n = std::uint32_t(order.size());
+  scratch.resize(n);
+  if (n) cuda::gather_kernel<T><<<blocks_for(n, 256), 256>>>(a.data(), scratch.data(), order.data(), n);
+  check(cudaGetLastError(), "gather");
+  a.swap(scratch);
+}
+
+class CudaBackend final : public Backend {
+ public:
+  CudaBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
+              const Vec3d& domain_max)
+      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0) {
+    int count = 0;
+    const cudaError_t e = cudaGetDeviceCount(&count);
+    if (e != cudaSuccess || count == 0)
+      throw std::runtime_error(std::string("no CUDA device is available (") +
+                               (e != cudaSuccess ? cudaGetErrorString(e) : "none found") + ")");
+    if (s.run.gpu < 0 || s.run.gpu >= count)
+      throw std::runtime_error("GPU " + std::to_string(s.run.gpu) + " does not exist: this machine has " +
+                               std::to_string(count) + " (numbered from 0)");
+    check(cudaSetDevice(s.run.gpu), "select device");
+    cudaDeviceProp prop{};
+    check(cudaGetDeviceProperties(&prop, s.run.gpu), "device properties");
+    device_name_ = prop.name;
+    forces_ = select_device_forces(s);
+    cells_.configure(make_grid(grid_min, grid_max, s.constants.support(), s.constants.dim, SHOAL_CELL_DIVISOR),
+                     SHOAL_CELL_DIVISOR);
+    shift_law_ = make_shift_law(s);
+    limits_ = make_limits(s, domain_min, domain_max);
+    counters_.resize(3);
+    if (!s.damping.empty()) {
+      zones_.upload(s.damping);
+    }
+  }
+
+  std::string name() const override {
+    return "cuda (" + device_name_ + ", GPU " + std::to_string(setup_.run.gpu) + "): " + forces_.description;
+  }
+
+  void upload(const Particles& p) override {
+    n_ = std::uint32_t(p.size());
+    pos_.upload(p.pos); vel_.upload(p.vel); rho_.upload(p.rho); type_.upload(p.type); id_.upload(p.id);
+    has_bodies_ = false;
+    for (auto b : p.body) has_bodies_ = has_bodies_ || b != 0;
+    if (has_bodies_) {
+      body_.upload(p.body);
+      origin_.upload(p.pos);
+      body_count_ = 0;
+      for (auto b : p.body) body_count_ = b > body_count_ ? b : body_count_;
+      body_disp_.resize(body_count_);
+      body_vel_.resize(body_count_);
+    } else {
+      body_.release(); origin_.release();
+    }
+    if (setup_.formulation.step == StepAlgorithm::Verlet) {
+      pos_prev_.copy_from(pos_); vel_prev_.copy_from(vel_); rho_prev_.copy_from(rho_);
+    }
+    ace_.resize(n_); drho_.resize(n_); press_.resize(n_); inv_rho_.resize(n_);
+    if (forces_.shifting) shift_.resize(n_);  // allocated only when shifting is on
+    predicted_ = false;
+    check(cudaDeviceSynchronize(), "upload");
+  }
+
+  void download(Particles& p) const override {
+    pos_.download(p.pos); vel_.download(p.vel); rho_.download(p.rho); type_.download(p.type); id_.download(p.id);
+    if (has_bodies_) body_.download(p.body);
+    else p.body.assign(n_, 0);
+  }
+  std::size_t size() const override { return n_; }
+  std::size_t memory_bytes() const override {
+    return pos_.bytes() + vel_.bytes() + rho_.bytes() + type_.bytes() + id_.bytes() + body_.bytes() + origin_.bytes() +
+           pos0_.bytes() + vel0_.bytes() + rho0_.bytes() + pos_prev_.bytes() + vel_prev_.bytes() + rho_prev_.bytes() +
+           ace_.bytes() + drho_.bytes() + press_.bytes() + inv_rho_.bytes() + shift_.bytes() + order_.bytes() +
+           scratch_d3_.bytes() + scratch_f3_.bytes() + scratch_f_.bytes() + scratch_u8_.bytes() + scratch_u32_.bytes() +
+           cells_.bytes();
+  }
+
+  StepMaxima interact() override {
+    sort_by_cell();
+    launch_forces_only();
+    unsigned m[3];
+    check(cudaMemcpy(m, counters_.data(), sizeof m, cudaMemcpyDeviceToHost), "step maxima");
+    return {double(bits_to_float(m[0])), double(bits_to_float(m[1])), double(bits_to_float(m[2]))};
+  }
+
+  void symplectic_predictor(double dt) override {
+    pos0_.copy_from(pos_); vel0_.copy_from(vel_); rho0_.copy_from(rho_);
+    if (n_) cuda::predictor_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos_.data(), vel_.data(), rho_.data(),
+                                                             ace_.data(), drho_.data(), make_stage_params(setup_, dt));
+    check(cudaGetLastError(), "predictor");
+    predicted_ = true;
+  }
+
+  void symplectic_corrector(double dt) override {
+    if (!predicted_) throw std::logic_error("corrector without predictor");
+    if (n_)
+      cuda::corrector_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
+                                                           pos_.data(), vel_.data(), rho_.data(), ace_.data(), drho_.data(),
+                                                           forces_.shifting ? shift_.data() : nullptr, shift_law_,
+                                                           make_stage_params(setup_, dt));
+    check(cudaGetLastError(), "corrector");
+    predicted_ = false;
+  }
+
+  void verlet_step(double dt, bool euler) override {
+    if (n_)
+      cuda::verlet_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos_.data(), vel_.data(), rho_.data(),
+                                                        pos_prev_.data(), vel_prev_.data(), rho_prev_.data(), ace_.data(),
+                                                        drho_.data(), forces_.shifting ? shift_.data() : nullptr,
+                                                        shift_law_, make_stage_params(setup_, dt), euler);
+    check(cudaGetLastError(), "verlet");
+  }
+
+  InvalidParticle exclude_invalid(double time, long step, std::vector<ExcludedParticle>& excluded) override {
+    if (n_ == 0) return {};
+    const unsigned init[2] = {n_, 0};
+    check(cudaMemcpy(counters_.data(), init, sizeof init, cudaMemcpyHostToDevice), "scan reset");
+    cuda::scan_invalid_kernel<<<blocks_for(n_, 256), 256>>>(n_, type_.data(), pos_.data(), vel_.data(), rho_.data(),
+                                                            limits_, counters_.data());
+    unsigned found[2];
+    check(cudaMemcpy(found, counters_.data(), sizeof found, cudaMemcpyDeviceToHost), "scan result");
+    if (found[0] < n_) {
+      const std::uint32_t i = found[0];
+      return {true, id_.get(i), pos_.get(i), vel_.get(i), rho_.get(i)};
+    }
+    if (found[1] == 0) return {};
+    // Rare: fetch the state, pick the particles on the host, keep the others in order on the device.
+    std::vector<Vec3d> pos;
+    std::vector<Vec3f> vel;
+    std::vector<real> rho;
+    std::vector<std::uint8_t> type;
+    std::vector<std::uint32_t> id, keep;
+    pos_.download(pos); vel_.download(vel); rho_.download(rho); type_.download(type); id_.download(id);
+    keep.reserve(n_);
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      if (type[i] == kFluid && limits_.outside(pos[i], rho[i])) {
+        excluded.push_back({id[i], pos[i], vel[i], rho[i],
+                            limits_.density_out(rho[i]) ? ExclusionReason::Density : ExclusionReason::Position, time,
+                            step});
+      } else {
+        keep.push_back(i);
+      }
+    }
+    order_.upload(keep);
+    permute_state(true);
+    n_ = std::uint32_t(keep.size());
+    ace_.shrink(n_); drho_.shrink(n_); press_.shrink(n_); inv_rho_.shrink(n_); shift_.shrink(n_);
+    return {};
+  }
+
+  void move_bodies(const std::vector<Vec3d>& displacement, const std::vector<Vec3d>& velocity) override {
+    if (!has_bodies_ || n_ == 0) return;
+    check(cudaMemcpy(body_disp_.data(), displacement.data(), body_count_ * sizeof(Vec3d), cudaMemcpyHostToDevice),
+          "body displacement");
+    check(cudaMemcpy(body_vel_.data(), velocity.data(), body_count_ * sizeof(Vec3d), cudaMemcpyHostToDevice),
+          "body velocity");
+    cuda::move_bodies_kernel<<<blocks_for(n_), kThreads>>>(n_, body_.data(), origin_.data(), body_disp_.data(),
+                                                           body_vel_.data(), pos_.data(), vel_.data());
+    check(cudaGetLastError(), "move bodies");
+  }
+
+  void apply_damping(double dt) override {
+    if (zones_.empty() || n_ == 0) return;
+    cuda::damping_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos_.data(), vel_.data(), zones_.data(),
+                                                       int(zones_.size()), dt);
+    check(cudaGetLastError(), "damping");
+  }
+
+  void rewind_last_step() override {
+    if (setup_.formulation.step == StepAlgorithm::Verlet) {
+      pos_.copy_from(pos_prev_); vel_.copy_from(vel_prev_); rho_.copy_from(rho_prev_);
+    } else if (!pos0_.empty()) {
+      pos_.copy_from(pos0_); vel_.copy_from(vel0_); rho_.copy_from(rho0_);
+    }
+    check(cudaDeviceSynchronize(), "rewind");
+  }
+
+  InteractionTimes time_interaction(int repeats) override {
+    cudaEvent_t e0, e1, e2;
+    check(cudaEventCreate(&e0), "event");
+    check(cudaEventCreate(&e1), "event");
+    check(cudaEventCreate(&e2), "event");
+    float sort_ms = 0, force_ms = 0;
+    for (int r = 0; r < repeats; ++r) {
+      check(cudaEventRecord(e0), "event");
+      sort_by_cell();
+      check(cudaEventRecord(e1), "event");
+      launch_forces_only();
+      check(cudaEventRecord(e2), "event");
+      check(cudaEventSynchronize(e2), "event");
+      float a = 0, b = 0;
+      check(cudaEventElapsedTime(&a, e0, e1), "event");
+      check(cudaEventElapsedTime(&b, e1, e2), "event");
+      sort_ms += a;
+      force_ms += b;
+    }
+    cudaEventDestroy(e0); cudaEventDestroy(e1); cudaEventDestroy(e2);
+    return {1e-3 * sort_ms / repeats, 1e-3 * force_ms / repeats};
+  }
+
+  void check_capacity(std::size_t particles) const override {
+    // Worst case per particle: state (pos, vel, rho, type, id, body, origin), the saved state of the step,
+    // interaction outputs, sort keys and the reorder scratch of the widest field.
+    const std::size_t per = 2 * 24 + 2 * 12 + 2 * 4 + 1 + 4 + 1 + 24 + 12 + 4 + 4 + 4 +
+                            (forces_.shifting ? sizeof(ShiftAccum) : 0) + 4 * 4 + 24;
+    std::size_t free_b = 0, total_b = 0;
+    check(cudaMemGetInfo(&free_b, &total_b), "memory info");
+    const double need = double(per) * double(particles) + double(cells_.geometry().cell_count()) * 4;
+    if (need > 0.9 * double(free_b)) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "the case needs about %.2f GiB of GPU memory but %s has %.2f GiB free",
+                    need / 1073741824.0, device_name_.c_str(), double(free_b) / 1073741824.0);
+      throw std::runtime_error(buf);
+    }
+  }
+
+ private:
+  static float bits_to_float(unsigned u) {
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    return f;
+  }
+
+  // EOS and the force kernel on the current (sorted) state; maxima land in counters_[0..2].
+  void launch_forces_only() {
+    check(cudaMemsetAsync(counters_.data(), 0, 3 * sizeof(unsigned)), "maxima reset");
+    if (n_ == 0) return;
+    cuda::eos_kernel<<<blocks_for(n_, 256), 256>>>(n_, rho_.data(), eos_, press_.data(), inv_rho_.data());
+    const InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
+    const InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr};
+    const cuda::DeviceGrid grid{cells_.geometry(), cells_.span(), cells_.cell_begin()};
+    forces_.launch(forces_.terms.get(), grid, in, out, counters_.data());
+    check(cudaGetLastError(), "force kernel");
+  }
+
+  void sort_by_cell() {
+    cells_.build(pos_.data(), n_, order_);
+    permute_state(false);
+  }
+
+  // Reorders every per-particle array that carries state with order_ (which may also drop particles).
+  void permute_state(bool excluding) {
+    permute(pos_, scratch_d3_, order_);
+    permute(vel_, scratch_f3_, order_);
+    permute(rho_, scratch_f_, order_);
+    permute(type_, scratch_u8_, order_);
+    permute(id_, scratch_u32_, order_);
+    if (has_bodies_) {
+      permute(body_, scratch_u8_, order_);
+      permute(origin_, scratch_d3_, order_);
+    }
+    if (setup_.formulation.step == StepAlgorithm::Verlet) {
+      permute(pos_prev_, scratch_d3_, order_);
+      permute(vel_prev_, scratch_f3_, order_);
+      permute(rho_prev_, scratch_f_, order_);
+    } else if (predicted_ && !excluding) {
+      permute(pos0_, scratch_d3_, order_);
+      permute(vel0_, scratch_f3_, order_);
+      permute(rho0_, scratch_f_, order_);
+    }
+  }
+
+  SimulationSetup setup_;
+  TaitEos eos_;
+  std::string device_name_;
+  DeviceForces forces_;
+  cuda::GpuCellList cells_;
+  ShiftLaw shift_law_;
+  stage::Limits limits_;
+  std::uint32_t n_ = 0;
+  bool predicted_ = false, has_bodies_ = false;
+  int body_count_ = 0;
+  DeviceArray<Vec3d> pos_, pos0_, pos_prev_, origin_, scratch_d3_, body_disp_, body_vel_;
+  DeviceArray<Vec3f> vel_, vel0_, vel_prev_, ace_, scratch_f3_;
+  DeviceArray<real> rho_, rho0_, rho_prev_, drho_, press_, inv_rho_, scratch_f_;
+  DeviceArray<std::uint8_t> type_, body_, scratch_u8_;
+  DeviceArray<std::uint32_t> id_, order_, scratch_u32_;
+  DeviceArray<ShiftAccum> shift_;
+  DeviceArray<unsigned> counters_;
+  DeviceArray<DampingZone> zones_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_cuda_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,
+                                           const Vec3d& domain_min, const Vec3d& domain_max) {
+  return std::make_unique<CudaBackend>(setup, grid_min, grid_max, domain_min, domain_max);
+}
+
+bool cuda_backend_compiled() { return true; }
+
+}  // namespace shoal

@@ -1,0 +1,81 @@
+// The CUDA kernels of the backend: one thread per particle, each calling the shared per-particle
+// functions (backends/common/) — the physics is the same code as on the CPU.
+#pragma once
+#include <cstdint>
+
+#include "backends/common/particle_interaction.hpp"
+#include "backends/common/particle_stages.hpp"
+#include "backends/common/particle_view.hpp"
+#include "neighbours/grid_geometry.hpp"
+#include "shoal/physics/damping.hpp"
+#include "shoal/physics/eos.hpp"
+
+namespace shoal::cuda {
+
+constexpr unsigned kThreads = 128;
+inline unsigned blocks_for(std::size_t n, unsigned threads = kThreads) { return unsigned((n + threads - 1) / threads); }
+
+// Maxima of non-negative floats: the bit patterns order like the values.
+__device__ inline void warp_max_to(unsigned* target, float v) {
+  for (int offset = 16; offset > 0; offset /= 2) v = fmaxf(v, __shfl_down_sync(0xffffffffu, v, offset));
+  if ((threadIdx.x & 31u) == 0) atomicMax(target, __float_as_uint(v));
+}
+
+struct DeviceGrid {
+  GridGeometry geo;
+  int span = 1;
+  const std::uint32_t* begin = nullptr;
+};
+
+template <class Terms>
+__global__ void __launch_bounds__(kThreads) forces_kernel(Terms t, DeviceGrid grid, InteractionInput in,
+                                                          InteractionOutput out, unsigned* maxima) {
+  const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  PairResult r;
+  if (a < in.n) {
+    const PairSide side = make_side(t, in.pos[a], in.vel[a], in.rho[a], in.press[a], in.inv_rho[a], in.type[a]);
+    PairSums sums;
+    for_each_neighbour_row(grid.geo, grid.span, grid.begin, side.pos, [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t b = first; b < last; ++b)
+        add_neighbour(t, side, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b]);
+    });
+    r = finish(t, side, sums);
+    out.ace[a] = r.ace;
+    out.drho[a] = r.drho;
+    if constexpr (Terms::ShiftingType::active) out.shift[a] = r.shift;
+  }
+  warp_max_to(maxima + 0, r.ace_norm);
+  warp_max_to(maxima + 1, r.vel_norm);
+  warp_max_to(maxima + 2, r.visc_dt);
+}
+
+__global__ void eos_kernel(std::uint32_t n, const real* rho, TaitEos eos, real* press, real* inv_rho);
+
+__global__ void predictor_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* pos, Vec3f* vel, real* rho,
+                                 const Vec3f* ace, const real* drho, stage::Params p);
+
+__global__ void corrector_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos0, const Vec3f* vel0,
+                                 const real* rho0, Vec3d* pos, Vec3f* vel, real* rho, const Vec3f* ace, const real* drho,
+                                 const ShiftAccum* shift, ShiftLaw law, stage::Params p);
+
+__global__ void verlet_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* pos, Vec3f* vel, real* rho,
+                              Vec3d* pos_prev, Vec3f* vel_prev, real* rho_prev, const Vec3f* ace, const real* drho,
+                              const ShiftAccum* shift, ShiftLaw law, stage::Params p, bool euler);
+
+// counters[0] = first index with a non-finite state (atomicMin), counters[1] = fluid particles outside limits.
+__global__ void scan_invalid_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos, const Vec3f* vel,
+                                    const real* rho, stage::Limits limits, unsigned* counters);
+
+__global__ void move_bodies_kernel(std::uint32_t n, const std::uint8_t* body, const Vec3d* origin, const Vec3d* disp,
+                                   const Vec3d* body_vel, Vec3d* pos, Vec3f* vel);
+
+__global__ void damping_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos, Vec3f* vel,
+                               const DampingZone* zones, int zone_count, double dt);
+
+template <class T>
+__global__ void gather_kernel(const T* src, T* dst, const std::uint32_t* order, std::uint32_t n) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) dst[i] = src[order[i]];
+}
+
+}  // namespace shoal::cuda

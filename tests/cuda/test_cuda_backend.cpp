@@ -1,0 +1,228 @@
+// CUDA backend against the CPU backend (label `cuda`; every test skips, saying why, when no GPU can be
+// used). The two backends call the same per-pair and per-particle functions (src/backends/common/), see
+// the same candidates in the same order (both cell lists are stable sorts of the same cells), and sum in
+// the same order; they differ only by the floating-point contraction of the two compilers (nvcc fuses
+// multiply-adds, the host build does not), i.e. by float round-off that the flow then amplifies.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <unistd.h>
+
+#include "backends/cuda/gpu_cell_list.cuh"
+#include "case/loader.hpp"
+#include "neighbours/cell_list.hpp"
+#include "shoal/core/error.hpp"
+#include "solver/simulation.hpp"
+
+namespace shoal {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Skips the test unless a CUDA backend can be made here.
+#define SKIP_WITHOUT_GPU()                                                                       \
+  do {                                                                                           \
+    const std::string why = gpu_unavailable_reason();                                            \
+    if (!why.empty()) GTEST_SKIP() << "no usable GPU: " << why;                                  \
+  } while (0)
+
+std::string gpu_unavailable_reason() {
+  static const std::string reason = [] {
+    try {
+      Simulation probe(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/StillWater2D.xml", {{"backend", "cuda"}}));
+      return std::string();
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+  }();
+  return reason;
+}
+
+Particles by_id(const Particles& p) {
+  std::vector<std::size_t> idx(p.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  Particles q;
+  for (auto i : idx) q.push(p.pos[i], p.vel[i], p.rho[i], p.type[i], p.id[i], p.body[i]);
+  return q;
+}
+
+Particles run_steps(const std::string& file, std::vector<std::pair<std::string, std::string>> set, long steps) {
+  Simulation sim(load_case(file, set));
+  RunOptions opt;
+  opt.max_steps = steps;
+  opt.quiet = true;
+  const RunSummary s = sim.run(opt);
+  EXPECT_EQ(s.status, "finished") << s.message;
+  EXPECT_EQ(s.steps, steps);
+  return by_id(sim.particles());
+}
+
+struct Differences {
+  double pos = 0, vel = 0, rho = 0;
+};
+
+Differences max_differences(const Particles& a, const Particles& b, const Vec3d& offset_b = Vec3d()) {
+  Differences d;
+  EXPECT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    EXPECT_EQ(a.id[i], b.id[i]);
+    d.pos = std::max(d.pos, norm(a.pos[i] - (b.pos[i] - offset_b)));
+    d.vel = std::max(d.vel, double(norm(a.vel[i] - b.vel[i])));
+    d.rho = std::max(d.rho, double(std::abs(a.rho[i] - b.rho[i])));
+  }
+  return d;
+}
+
+TEST(CudaCellList, SameOrderAndCellsAsTheCpuList) {
+  SKIP_WITHOUT_GPU();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int dim : {2, 3}) {
+    SCOPED_TRACE(dim);
+    std::vector<Vec3d> pos(20000);
+    for (auto& p : pos) p = Vec3d(2 * u(rng), dim == 3 ? u(rng) : 0, 0.5 * u(rng));
+    const Vec3d lo(-0.05, dim == 3 ? -0.05 : 0, -0.05), hi(2.05, dim == 3 ? 1.05 : 0, 0.55);
+    CellList cpu;
+    cpu.configure(lo, hi, 0.04, dim, 2);
+    std::vector<std::uint32_t> cpu_order;
+    cpu.build(pos, cpu_order);
+
+    cuda::GpuCellList gpu;
+    gpu.configure(make_grid(lo, hi, 0.04, dim, 2), 2);
+    cuda::DeviceArray<Vec3d> dpos;
+    dpos.upload(pos);
+    cuda::DeviceArray<std::uint32_t> dorder;
+    gpu.build(dpos.data(), std::uint32_t(pos.size()), dorder);
+    std::vector<std::uint32_t> gpu_order, gpu_begin(cpu.cell_begin().size());
+    dorder.download(gpu_order);
+    cuda::check(cudaMemcpy(gpu_begin.data(), gpu.cell_begin(), gpu_begin.size() * 4, cudaMemcpyDeviceToHost), "begin");
+    EXPECT_EQ(gpu_order, cpu_order);
+    EXPECT_EQ(gpu_begin, cpu.cell_begin());
+  }
+}
+
+// 100 steps of the 2D dam break (shipped case, dp 0.02, Verlet) on both backends. Tolerances, per field,
+// against the scales of the flow (dp = 0.02 m, sqrt(g a) = 3.1 m/s, rho0 = 1000 kg/m^3): 1e-4 dp in
+// position, 1e-4 m/s in velocity, 1e-3 kg/m^3 in density — a few hundred float ulps after 100 steps, far
+// below any physical effect and far above round-off only if a term differed.
+TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
+  SKIP_WITHOUT_GPU();
+  const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
+  const Particles cpu = run_steps(file, {{"dp", "0.02"}, {"backend", "cpu"}}, 100);
+  const Particles gpu = run_steps(file, {{"dp", "0.02"}, {"backend", "cuda"}}, 100);
+  const Differences d = max_differences(cpu, gpu);
+  std::printf("dam break, 100 steps, max |CPU - GPU|: position %.3g m, velocity %.3g m/s, density %.3g kg/m^3\n",
+              d.pos, d.vel, d.rho);
+  EXPECT_LT(d.pos, 1e-4 * 0.02);
+  EXPECT_LT(d.vel, 1e-4);
+  EXPECT_LT(d.rho, 1e-3);
+}
+
+// The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity and the cubic
+// spline: every term combination the dispatcher can pick runs the same code on both sides.
+TEST(CudaBackend, OtherTermsMatchCpu) {
+  SKIP_WITHOUT_GPU();
+  const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
+  const std::vector<std::pair<std::string, std::string>> common = {
+      {"dp", "0.02"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "full"}, {"DensityDT", "fourtakas"}};
+  for (const auto& extra : std::vector<std::vector<std::pair<std::string, std::string>>>{
+           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}}) {
+    auto set = common;
+    set.insert(set.end(), extra.begin(), extra.end());
+    auto cpu_set = set, gpu_set = set;
+    cpu_set.push_back({"backend", "cpu"});
+    gpu_set.push_back({"backend", "cuda"});
+    const Differences d = max_differences(run_steps(file, cpu_set, 100), run_steps(file, gpu_set, 100));
+    std::printf("variant %zu: max |CPU - GPU|: position %.3g m, velocity %.3g m/s, density %.3g kg/m^3\n",
+                extra.size(), d.pos, d.vel, d.rho);
+    EXPECT_LT(d.pos, 1e-4 * 0.02);
+    EXPECT_LT(d.vel, 1e-4);
+    EXPECT_LT(d.rho, 1e-3);
+  }
+}
+
+// Position precision far from the origin: the dam break moved 20 m along x (a 20 m flume) gives the same
+// motion relative to its tank. Positions are double on the device and pair differences are taken in double
+// before rounding to float, so the expected difference is double round-off (1e-14 m); the bound 1e-6 dp is
+// what float positions (ulp(20 m) = 2e-6 m = 1e-4 dp) could never meet.
+TEST(CudaBackend, TwentyMetresFromTheOriginLosesNoPrecision) {
+  SKIP_WITHOUT_GPU();
+  const fs::path dir = fs::temp_directory_path() / ("shoal_cuda_far_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
+  const CaseSpec near = load_case(file, {{"dp", "0.02"}, {"backend", "cuda"}});
+  // Same case with every x coordinate of the geometry shifted by 20 m.
+  CaseSpec far = near;
+  const Vec3d shift(20, 0, 0);
+  far.geometry.domain.min = far.geometry.domain.min + shift;
+  far.geometry.domain.max = far.geometry.domain.max + shift;
+  for (auto& b : far.geometry.fluid) { b.min = b.min + shift; b.max = b.max + shift; }
+  for (auto& t : far.geometry.tanks) { t.interior.min = t.interior.min + shift; t.interior.max = t.interior.max + shift; }
+  const auto run = [](const CaseSpec& spec) {
+    Simulation sim(spec);
+    RunOptions opt;
+    opt.max_steps = 100;
+    opt.quiet = true;
+    EXPECT_EQ(sim.run(opt).status, "finished");
+    return by_id(sim.particles());
+  };
+  const Differences d = max_differences(run(near), run(far), shift);
+  std::printf("dam break at x + 20 m, 100 steps, max difference of relative motion: %.3g m\n", d.pos);
+  EXPECT_LT(d.pos, 1e-6 * 0.02);
+  fs::remove_all(dir);
+}
+
+std::vector<std::vector<double>> read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> r;
+    std::string tok;
+    while (std::getline(ss, tok, ',')) r.push_back(std::strtod(tok.c_str(), nullptr));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// PistonWaves (shipped case, dp 0.03) for 8 s — the first waves pass every gauge — on both backends: each
+// elevation gauge agrees within 1 % of H = 0.15 m at every sample (the criterion).
+TEST(CudaBackend, PistonWaveGaugesMatchCpu) {
+  SKIP_WITHOUT_GPU();
+  const fs::path base = fs::temp_directory_path() / ("shoal_cuda_piston_" + std::to_string(::getpid()));
+  for (const char* backend : {"cpu", "cuda"}) {
+    Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml",
+                             {{"TimeMax", "8"}, {"TimeOut", "8"}, {"backend", backend}}));
+    RunOptions opt;
+    opt.out_dir = (base / backend).string();
+    opt.quiet = true;
+    ASSERT_EQ(sim.run(opt).status, "finished");
+  }
+  int compared = 0;
+  for (const auto& entry : fs::directory_iterator(base / "cpu" / "gauges")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("eta_", 0) != 0) continue;
+    const auto a = read_csv(entry.path()), b = read_csv(base / "cuda" / "gauges" / name);
+    ASSERT_EQ(a.size(), b.size()) << name;
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i][1] - b[i][1]));
+    std::printf("%s: max |CPU - GPU| = %.3g m = %.2f %% of H\n", name.c_str(), worst, 100 * worst / 0.15);
+    EXPECT_LT(worst, 0.01 * 0.15) << name;
+    ++compared;
+  }
+  EXPECT_GE(compared, 4);
+  fs::remove_all(base);
+}
+
+}  // namespace
+}  // namespace shoal
