@@ -71,6 +71,7 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/output/run_report.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/surge_front.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/gauges.cpp
+  ${CMAKE_SOURCE_DIR}/src/measure/diagnostics.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/motion.cpp
   ${CMAKE_SOURCE_DIR}/src/app/commands.cpp
 )

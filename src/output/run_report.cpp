@@ -39,11 +39,19 @@ void write_run_json(const std::string& path, const Simulation& sim, const RunSum
   timing.set("steps", s.steps).set("simulated_time_s", s.time).set("wall_s", s.wall_s)
       .set("particle_steps_per_s", s.particle_steps_per_s()).set("dt_min_s", s.dt_min).set("dt_max_s", s.dt_max)
       .set("dt_min_hits", s.dt_min_hits).set("outputs", s.outputs);
+  const DiagnosticsSummary& d = s.diagnostics;
+  Json diagnostics = Json::object();
+  diagnostics.set("output_steps", d.rows).set("rho_ratio_min", d.rows ? d.rho_ratio_min : 0.0)
+      .set("rho_ratio_max", d.rho_ratio_max).set("mach_max", d.mach_max).set("div_u_max_1_s", d.div_u_max)
+      .set("penetrations_max", d.penetrations_max).set("non_finite_max", d.non_finite_max)
+      .set("mass_first_kg", d.mass_first).set("mass_last_kg", d.mass_last)
+      .set("kinetic_energy_max_J", d.kinetic_energy_max).set("kinetic_energy_last_J", d.kinetic_energy_last);
   Json root = Json::object();
   root.set("shoal_version", shoal_version()).set("git_commit", shoal_git_commit()).set("case", sim.spec().file)
       .set("name", sim.spec().name).set("backend", sim.backend_name()).set("status", s.status)
       .set("exit_code", s.exit_code).set("message", s.message).set("constants", constants)
-      .set("formulation", formulation).set("parameters", parameters).set("counts", counts).set("timing", timing);
+      .set("formulation", formulation).set("parameters", parameters).set("counts", counts).set("timing", timing)
+      .set("diagnostics", diagnostics);
   write_file_atomic(path, root.dump() + "\n");
 }
 

@@ -142,10 +142,16 @@ RunSummary Simulation::run(const RunOptions& opt) {
   for (const auto& m : spec_.motions)
     for (const auto& w : motion_warnings(m)) log.line(w);
 
+  DiagnosticsRecorder diagnostics(spec_, setup_, files ? opt.out_dir : "");
+  const auto record_diagnostics = [&](double t, long step) {
+    diagnostics.record(t, step, current_, s.excluded_density, s.excluded_position);
+    s.diagnostics = diagnostics.summary();
+  };
   const auto write_outputs = [&](double t, long step) {
     if (!files && !opt.output_without_files) return;
     last_written = step;
     backend_->download(current_);
+    record_diagnostics(t, step);
     if (opt.on_output) opt.on_output(t, step, current_);
     if (!files) return;
     writer->write(current_, c, t, step);
@@ -248,6 +254,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   s.particles_final = current_.size();
   s.fluid_final = current_.count(kFluid);
   if (!std::isfinite(s.dt_min)) s.dt_min = 0;
+  if ((files || opt.output_without_files) && last_written != step) record_diagnostics(t, step);
   if (files) {
     if (s.status != "failed" && last_written != step) writer->write(current_, c, t, step);
     if (s.status == "failed" && last_written != step) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "case/case_spec.hpp"
+#include "measure/diagnostics.hpp"
 #include "solver/backend.hpp"
 #include "solver/particles.hpp"
 #include "solver/setup.hpp"
@@ -35,6 +36,7 @@ struct RunSummary {
   std::size_t particles_initial = 0, particles_final = 0, fluid_initial = 0, fluid_final = 0;
   std::size_t excluded_density = 0, excluded_position = 0;
   int outputs = 0;
+  DiagnosticsSummary diagnostics;  // worst invariants over the output steps (diagnostics.csv)
   double particle_steps_per_s() const { return wall_s > 0 ? double(particles_initial) * steps / wall_s : 0; }
 };
 

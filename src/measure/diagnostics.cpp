@@ -1,0 +1,169 @@
+#include "measure/diagnostics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "neighbours/cell_list.hpp"
+#include "output/atomic_file.hpp"
+#include "shoal/physics/kernels.hpp"
+
+namespace shoal {
+
+namespace {
+
+// Whether p lies behind the first wall layer's centre (more than dp/2 past a wall face) of the geometry.
+bool behind_wall(const GeometrySpec& geo, const Vec3d& p, double dp, int dim) {
+  const double tol = 0.5 * dp;
+  for (const auto& t : geo.tanks) {
+    const double w = t.layers * dp;
+    const BoxSpec& in = t.interior;
+    const bool in_plan = p.x >= in.min.x - w && p.x <= in.max.x + w &&
+                         (dim == 2 || (p.y >= in.min.y - w && p.y <= in.max.y + w));
+    const bool below_top = t.closed_top ? p.z <= in.max.z + w : p.z <= in.max.z;
+    if (!in_plan || p.z < in.min.z - w || !below_top) continue;
+    const bool out = p.x < in.min.x - tol || p.x > in.max.x + tol || p.z < in.min.z - tol ||
+                     (dim == 3 && (p.y < in.min.y - tol || p.y > in.max.y + tol)) ||
+                     (t.closed_top && p.z > in.max.z + tol);
+    if (out) return true;
+  }
+  for (const auto& s : geo.solids) {
+    if (s.motion >= 0) continue;
+    const BoxSpec& b = s.box;
+    const bool inside = p.x > b.min.x + tol && p.x < b.max.x - tol && p.z > b.min.z + tol && p.z < b.max.z - tol &&
+                        (dim == 2 || (p.y > b.min.y + tol && p.y < b.max.y - tol));
+    if (inside) return true;
+  }
+  for (const auto& sl : geo.slopes) {
+    const Vec3d d = sl.to - sl.from;
+    const double len = norm(d);
+    const Vec3d t = d * (1.0 / len), n(t.z, 0, -t.x);  // n points below the slope
+    const double along = dot(p - sl.from, t), depth = dot(p - sl.from, n);
+    if (along >= 0 && along <= len && depth > tol && depth <= sl.layers * dp) return true;
+  }
+  return false;
+}
+
+template <class Kernel>
+void divergence(const Kernel& w, const SimulationSetup& s, const Particles& p, Diagnostics& d) {
+  const Constants& c = s.constants;
+  Vec3d lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+  for (const auto& x : p.pos) {
+    lo = Vec3d(std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z));
+    hi = Vec3d(std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z));
+  }
+  CellList cells;
+  cells.configure(lo, hi, c.support(), c.dim, 1);
+  std::vector<std::uint32_t> original;  // original[sorted] = index in p; cell_begin is for the sorted order
+  cells.build(p.pos, original);
+  std::vector<Vec3d> pos(p.size());
+  for (std::size_t i = 0; i < original.size(); ++i) pos[i] = p.pos[original[i]];
+  const double support2 = c.support() * c.support();
+  double max_div = 0, sum2 = 0;
+  std::size_t count = 0;
+  for (std::size_t a = 0; a < pos.size(); ++a) {
+    const std::uint32_t ia = original[a];
+    if (p.type[ia] != kFluid) continue;
+    double div = 0;
+    cells.for_each_neighbour_range(pos[a], [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t b = first; b < last; ++b) {
+        const Vec3d r = pos[a] - pos[b];
+        const double r2 = norm2(r);
+        if (r2 > support2 || r2 < 1e-18) continue;
+        const std::uint32_t ib = original[b];
+        const double mass = p.type[ib] == kFluid ? c.mass_fluid : c.mass_bound;
+        const double f = w.grad_factor(real(std::sqrt(r2)));
+        div -= mass / p.rho[ib] * dot(Vec3d(p.vel[ia] - p.vel[ib]), r) * f;
+      }
+    });
+    if (!std::isfinite(div)) continue;
+    max_div = std::max(max_div, std::abs(div));
+    sum2 += div * div;
+    ++count;
+  }
+  d.div_u_max = max_div;
+  d.div_u_rms = count ? std::sqrt(sum2 / double(count)) : 0.0;
+}
+
+}  // namespace
+
+Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p) {
+  const Constants& c = setup.constants;
+  Diagnostics d;
+  d.rho_ratio_min = 1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    const Vec3f& u = p.vel[i];
+    const bool finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(u.x) &&
+                        std::isfinite(u.y) && std::isfinite(u.z) && std::isfinite(p.rho[i]);
+    if (!finite) { ++d.non_finite; continue; }
+    if (p.type[i] != kFluid) continue;
+    ++d.fluid;
+    const Vec3d ud(u);
+    d.momentum = d.momentum + ud * c.mass_fluid;
+    d.kinetic_energy += 0.5 * c.mass_fluid * norm2(ud);
+    const double ratio = p.rho[i] / c.rho0;
+    d.rho_ratio_min = std::min(d.rho_ratio_min, ratio);
+    d.rho_ratio_max = std::max(d.rho_ratio_max, ratio);
+    d.mach_max = std::max(d.mach_max, norm(ud) / c.c0);
+    if (behind_wall(spec.geometry, x, c.dp, c.dim)) {
+      ++d.penetrations;
+      if (d.worst_penetration_id < 0) d.worst_penetration_id = long(p.id[i]);
+    }
+  }
+  if (d.fluid == 0) d.rho_ratio_min = 0;
+  d.mass = double(d.fluid) * c.mass_fluid;
+  if (d.non_finite == 0) {
+    if (setup.formulation.kernel == KernelKind::Wendland) divergence(WendlandC2(c.h, c.dim), setup, p, d);
+    else divergence(CubicSpline(c.h, c.dim), setup, p, d);
+  }
+  return d;
+}
+
+const char* DiagnosticsRecorder::header() {
+  return "time_s,step,fluid_particles,mass_kg,momentum_x_Ns,momentum_y_Ns,momentum_z_Ns,kinetic_energy_J,"
+         "rho_ratio_min,rho_ratio_max,mach_max,div_u_max_1_s,div_u_rms_1_s,excluded_density,excluded_position,"
+         "penetrations,non_finite\n";
+}
+
+DiagnosticsRecorder::DiagnosticsRecorder(const CaseSpec& spec, const SimulationSetup& setup, const std::string& dir)
+    : spec_(&spec), setup_(setup) {
+  if (dir.empty()) return;
+  file_ = std::make_unique<std::ofstream>(dir + "/diagnostics.csv");
+  *file_ << header();
+  file_->flush();
+}
+
+const Diagnostics& DiagnosticsRecorder::record(double time, long step, const Particles& p,
+                                               std::size_t excluded_density, std::size_t excluded_position) {
+  Diagnostics d = measure_diagnostics(*spec_, setup_, p);
+  d.time = time;
+  d.step = step;
+  d.excluded_density = excluded_density;
+  d.excluded_position = excluded_position;
+  rows_.push_back(d);
+  DiagnosticsSummary& s = summary_;
+  if (s.rows == 0) s.mass_first = d.mass;
+  ++s.rows;
+  s.mass_last = d.mass;
+  s.rho_ratio_min = std::min(s.rho_ratio_min, d.rho_ratio_min);
+  s.rho_ratio_max = std::max(s.rho_ratio_max, d.rho_ratio_max);
+  s.mach_max = std::max(s.mach_max, d.mach_max);
+  s.div_u_max = std::max(s.div_u_max, d.div_u_max);
+  s.penetrations_max = std::max(s.penetrations_max, d.penetrations);
+  s.non_finite_max = std::max(s.non_finite_max, d.non_finite);
+  s.kinetic_energy_max = std::max(s.kinetic_energy_max, d.kinetic_energy);
+  s.kinetic_energy_last = d.kinetic_energy;
+  if (file_) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%.9g,%ld,%zu,%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%zu,%zu,%zu,%zu\n",
+                  d.time, d.step, d.fluid, d.mass, d.momentum.x, d.momentum.y, d.momentum.z, d.kinetic_energy,
+                  d.rho_ratio_min, d.rho_ratio_max, d.mach_max, d.div_u_max, d.div_u_rms, d.excluded_density,
+                  d.excluded_position, d.penetrations, d.non_finite);
+    *file_ << buf;
+    file_->flush();
+  }
+  return rows_.back();
+}
+
+}  // namespace shoal
