@@ -55,9 +55,14 @@ struct SlopeSpec {
   SourceRef src;
 };
 
+// A box filled with fluid, moving at `velocity` at t = 0 (a jet, a drop); at rest by default.
+struct FluidSpec : BoxSpec {
+  Vec3d velocity;
+};
+
 struct GeometrySpec {
   BoxSpec domain;                  // particles leaving it are excluded
-  std::vector<BoxSpec> fluid;      // filled with fluid on the lattice
+  std::vector<FluidSpec> fluid;    // filled with fluid on the lattice
   std::vector<TankSpec> tanks;     // walls
   std::vector<SolidSpec> solids;   // solid boxes filled with boundary particles
   std::vector<SlopeSpec> slopes;   // sloping walls (2D)

@@ -145,7 +145,7 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
       if (below_slope(p)) return;
       for (const auto& s : shells) if (s.contains(p, dim)) return;
       if (!inside(p, geo.domain, dim)) return;
-      parts.push(p, Vec3f(), real(density_at(p, f.max.z)), kFluid, std::uint32_t(parts.size()));
+      parts.push(p, Vec3f(f.velocity), real(density_at(p, f.max.z)), kFluid, std::uint32_t(parts.size()));
     });
     if (parts.size() == before)
       throw CaseError(spec.file, f.src.line, "<fluid>", "makes no particles",

@@ -276,8 +276,11 @@ struct Reader {
     for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string n = c->Name();
       if (n == "fluid") {
-        check_attributes(c, {"min", "max", "comment"});
-        g.fluid.push_back(box(c));
+        check_attributes(c, {"min", "max", "velocity", "comment"});
+        FluidSpec f;
+        static_cast<BoxSpec&>(f) = box(c);
+        if (c->Attribute("velocity")) f.velocity = point(c, "velocity");
+        g.fluid.push_back(f);
       } else if (n == "solid") {
         check_attributes(c, {"min", "max", "motion", "comment"});
         SolidSpec sol;

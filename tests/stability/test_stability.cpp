@@ -1,0 +1,232 @@
+// Stability suite: hard cases x formulations, each at a coarse resolution, checked with the solver's own
+// run-time invariants (measure/diagnostics.hpp, written to diagnostics.csv at every output step).
+// Label `stability`: the CI-sized matrix; label `slow` (test_stability_slow): long and 3D runs.
+// Checks, with their thresholds:
+//  - the run finishes: a NaN/Inf stops it with the step, particle id, position and state (exit 1), and the
+//    state before the failing step stays on disk in the run directory;
+//  - no particle excluded for density (rho left [RhopOutMin, RhopOutMax] = [700, 1300] kg/m^3, i.e. a
+//    density ratio outside [0.7, 1.3]); position exclusions (splashes leaving the domain) only where the
+//    case expects them, up to its stated bound;
+//  - no fluid particle behind a wall (more than dp/2 past a wall face) at any output step;
+//  - mass exactly conserved: N_fluid m_fluid at the end equals the start minus the excluded particles;
+//  - still water: the kinetic energy does not grow after settling: its largest value over the last quarter
+//    of the run stays within 1.1 x its largest value over t in [1, 2] s (the scheme must not feed energy into
+//    water at rest; the 10 % absorbs the +-6 % output-to-output fluctuation of the settled state). The CI matrix runs 8 s; the slow matrix runs 60 s, and
+//    there this check FAILS today: from t ~ 9.5 s the square initial lattice reorganises and the kinetic
+//    energy grows ~180x by t = 26 s (max |u| 2 cm/s) — a known open defect (docs/stability.md, issue 10).
+// Formulations: standard (no shifting) and Skillen shifting; advanced shifting, ALE, NC pressure and
+// divergence cleaning join the matrix as they land (docs/stability.md).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "case/loader.hpp"
+#include "solver/simulation.hpp"
+
+namespace shoal {
+namespace {
+
+namespace fs = std::filesystem;
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+struct HardCase {
+  std::string name;
+  std::string xml;
+  std::size_t allowed_position_exclusions = 0;
+  bool still_water = false;
+};
+
+std::string param(const std::string& k, const std::string& v) {
+  return "<parameter key=\"" + k + "\" value=\"" + v + "\"/>";
+}
+
+std::string head(const std::string& name, int dim, const std::string& params) {
+  return "<case name=\"" + name + "\" dim=\"" + std::to_string(dim) + "\"><parameters>" + param("Visco", "0.01") +
+         param("DensityDT", "fourtakas") + param("StepAlgorithm", "symplectic") + params + "</parameters>";
+}
+
+// 2D dam break (the shipped case, coarse) through the wall impact (t = 0.5 s) and the plunging jet that
+// falls back on the water (t ~ 1.2-1.6 s).
+[[maybe_unused]] HardCase dam_break_plunge() {
+  return {"DamBreak2DPlunge",
+          head("DamBreak2DPlunge", 2, param("dp", "0.04") + param("hdp", "1.5") + param("coefsound", "20") +
+                                          param("TimeMax", "1.6") + param("TimeOut", "0.1")) +
+              "<geometry><domain min=\"-0.2 -0.2\" max=\"4.2 6\"/><tank min=\"0 0\" max=\"4 3\" layers=\"3\"/>"
+              "<fluid min=\"0 0\" max=\"1 2\"/></geometry></case>",
+          0, false};
+}
+
+// A 0.2 m square drop released 0.4 m above a 0.3 m pool (impact at 2.8 m/s).
+[[maybe_unused]] HardCase drop_into_pool() {
+  return {"DropIntoPool",
+          head("DropIntoPool", 2, param("dp", "0.02") + param("hdp", "1.5") + param("coefsound", "20") +
+                                      param("TimeMax", "1.0") + param("TimeOut", "0.1")) +
+              "<geometry><domain min=\"-0.2 -0.2\" max=\"1.2 1.5\"/><tank min=\"0 0\" max=\"1 1.2\" layers=\"3\"/>"
+              "<fluid min=\"0 0\" max=\"1 0.3\"/><fluid min=\"0.4 0.7\" max=\"0.6 0.9\"/></geometry></case>",
+          0, false};
+}
+
+// A 0.1 m wide water jet at 5 m/s hitting the tank floor (a plate) head on; c0 = 60 m/s > 10 |u|.
+[[maybe_unused]] HardCase jet_on_plate() {
+  return {"JetOnPlate",
+          head("JetOnPlate", 2, param("dp", "0.01") + param("hdp", "1.5") + param("speedsound", "60") +
+                                    param("TimeMax", "0.25") + param("TimeOut", "0.025")) +
+              "<geometry><domain min=\"-0.2 -0.2\" max=\"2.2 1.2\"/><tank min=\"0 0\" max=\"2 1\" layers=\"3\"/>"
+              "<fluid min=\"0.95 0.1\" max=\"1.05 0.6\" velocity=\"0 -5\"/></geometry></case>",
+          0, false};
+}
+
+// Sloshing: a 1 m tank with 0.5 m of water, its four walls (solid boxes) moved together at the first
+// sloshing mode, omega1^2 = g k tanh(k d), k = pi/L: f1 = 0.855 Hz, amplitude 0.02 m, for 3.5 periods.
+[[maybe_unused]] HardCase sloshing_near_resonance() {
+  const std::string walls = "<solid min=\"-0.06 -0.06\" max=\"0 1\" motion=\"shake\"/>"
+                            "<solid min=\"1 -0.06\" max=\"1.06 1\" motion=\"shake\"/>"
+                            "<solid min=\"0 -0.06\" max=\"1 0\" motion=\"shake\"/>";
+  return {"SloshingResonance",
+          head("SloshingResonance", 2, param("dp", "0.02") + param("hdp", "1.5") + param("coefsound", "20") +
+                                           param("TimeMax", "4") + param("TimeOut", "0.1")) +
+              "<motions><sinusoidal name=\"shake\" amplitude=\"0.02 0\" frequency=\"0.855\"/></motions>"
+              "<geometry><domain min=\"-0.3 -0.3\" max=\"1.3 1.5\"/>" + walls +
+              "<fluid min=\"0 0\" max=\"1 0.5\"/></geometry></case>",
+          0, false};
+}
+
+// Still water at a low smoothing length, h/dp = 1.3 (few neighbours: the symmetric pressure gradient's
+// zeroth-order error is largest).
+[[maybe_unused]] HardCase still_water_low_hdp() {
+  return {"StillWaterLowHdp",
+          head("StillWaterLowHdp", 2, param("dp", "0.02") + param("hdp", "1.3") + param("coefsound", "20") +
+                                          param("TimeMax", "3") + param("TimeOut", "0.1")) +
+              "<geometry><domain min=\"-0.2 -0.2\" max=\"1.2 1\"/><tank min=\"0 0\" max=\"1 0.8\" layers=\"3\"/>"
+              "<fluid min=\"0 0\" max=\"1 0.5\"/></geometry></case>",
+          0, false};
+}
+
+[[maybe_unused]] HardCase still_water_long(double seconds) {
+  return {"StillWaterLong",
+          head("StillWaterLong", 2, param("dp", "0.025") + param("hdp", "2.0") + param("coefsound", "20") +
+                                        param("TimeMax", std::to_string(seconds)) + param("TimeOut", "0.25")) +
+              "<geometry><domain min=\"-0.2 -0.2\" max=\"1.2 1\"/><tank min=\"0 0\" max=\"1 0.8\" layers=\"3\"/>"
+              "<fluid min=\"0 0\" max=\"1 0.5\"/></geometry></case>",
+          0, true};
+}
+
+// SPHERIC Test 2 geometry (the shipped case) at dp = 0.05 through the impacts on the box and the far wall.
+[[maybe_unused]] HardCase dam_break_3d() {
+  return {"DamBreak3DObstacle",
+          head("DamBreak3DObstacle", 3, param("dp", "0.05") + param("hdp", "1.5") + param("coefsound", "20") +
+                                            param("TimeMax", "1.2") + param("TimeOut", "0.1")) +
+              "<geometry><domain min=\"-0.2 -0.2 -0.2\" max=\"3.42 1.2 1.5\"/>"
+              "<tank min=\"0 0 0\" max=\"3.22 1.0 1.0\" layers=\"2\"/>"
+              "<solid min=\"0.6635 0.295 0\" max=\"0.8245 0.698 0.161\"/>"
+              "<fluid min=\"1.992 0 0\" max=\"3.22 1.0 0.55\"/></geometry></case>",
+          50, false};
+}
+
+struct Formulation {
+  std::string name;
+  Overrides set;
+};
+
+const std::vector<Formulation>& formulations() {
+  static const std::vector<Formulation> f = {
+      {"standard", {}},
+      {"skillen", {{"Shifting", "nofixed"}, {"ShiftCoef", "-2"}, {"ShiftTFS", "1.5"}}},
+  };
+  return f;
+}
+
+void check_stable(const HardCase& hc, const Formulation& form) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("shoal_stability_" + hc.name + "_" + form.name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  Simulation sim(load_case_from_string(hc.xml, hc.name + ".xml", form.set));
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.quiet = true;
+  const RunSummary s = sim.run(opt);
+  const DiagnosticsSummary& d = s.diagnostics;
+  std::printf("%s / %s: %ld steps, rho/rho0 in [%.4f, %.4f], max |u|/c0 %.3f, max |div u| %.3g 1/s, "
+              "penetrations %zu, excluded %zu + %zu\n",
+              hc.name.c_str(), form.name.c_str(), s.steps, d.rho_ratio_min, d.rho_ratio_max, d.mach_max, d.div_u_max,
+              d.penetrations_max, s.excluded_density, s.excluded_position);
+  ASSERT_EQ(s.status, "finished") << s.message << " (the last good state is in " << dir << ")";
+  EXPECT_EQ(s.excluded_density, 0u) << "particles left rho in [RhopOutMin, RhopOutMax]: see " << dir / "excluded.csv";
+  EXPECT_LE(s.excluded_position, hc.allowed_position_exclusions) << "see " << dir / "excluded.csv";
+  EXPECT_EQ(d.non_finite_max, 0u);
+  EXPECT_EQ(s.fluid_final + s.excluded_density + s.excluded_position, s.fluid_initial);
+  EXPECT_DOUBLE_EQ(d.mass_last, double(s.fluid_final) * sim.setup().constants.mass_fluid);
+  if (s.excluded_density + s.excluded_position == 0) {
+    EXPECT_DOUBLE_EQ(d.mass_last, d.mass_first);
+  }
+  EXPECT_EQ(d.penetrations_max, 0u) << "fluid behind a wall: see " << dir / "diagnostics.csv";
+  if (hc.still_water) {
+    // Kinetic-energy envelope: the largest value in the last quarter of the run against the largest in the
+    // second after settling (t in [1, 2] s).
+    std::FILE* f = std::fopen((dir / "diagnostics.csv").c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    char line[1024];
+    ASSERT_NE(std::fgets(line, sizeof line, f), nullptr);
+    const double t_end = sim.setup().run.time_max;
+    double ke_settled = -1, ke_late = -1, t_late = 0;
+    while (std::fgets(line, sizeof line, f)) {
+      double t = 0, mass = 0, px = 0, py = 0, pz = 0, ke = 0;
+      long step = 0;
+      unsigned long fluid = 0;
+      if (std::sscanf(line, "%lf,%ld,%lu,%lf,%lf,%lf,%lf,%lf", &t, &step, &fluid, &mass, &px, &py, &pz, &ke) != 8) continue;
+      if (t >= 1.0 - 1e-9 && t <= 2.0 + 1e-9) ke_settled = std::max(ke_settled, ke);
+      if (t >= 0.75 * t_end && ke > ke_late) { ke_late = ke; t_late = t; }
+    }
+    std::fclose(f);
+    ASSERT_GT(ke_settled, 0) << "no output in [1, 2] s";
+    EXPECT_LE(ke_late, 1.1 * ke_settled) << "kinetic energy grows in still water: " << ke_late << " J at t = " << t_late
+                                         << " s against " << ke_settled << " J after settling";
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+#ifndef SHOAL_STABILITY_SLOW
+class Stability : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+const std::vector<HardCase>& ci_cases() {
+  static const std::vector<HardCase> c = {dam_break_plunge(), drop_into_pool(), jet_on_plate(),
+                                          sloshing_near_resonance(), still_water_low_hdp(), still_water_long(8)};
+  return c;
+}
+
+TEST_P(Stability, StaysStable) {
+  check_stable(ci_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, 6), ::testing::Range(0, 2)),
+                         [](const auto& info) {
+                           return ci_cases()[std::get<0>(info.param)].name + "_" +
+                                  formulations()[std::get<1>(info.param)].name;
+                         });
+
+#else
+class StabilitySlow : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+const std::vector<HardCase>& slow_cases() {
+  static const std::vector<HardCase> c = {dam_break_3d(), still_water_long(60)};
+  return c;
+}
+
+TEST_P(StabilitySlow, StaysStable) {
+  check_stable(slow_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, 2), ::testing::Range(0, 2)),
+                         [](const auto& info) {
+                           return slow_cases()[std::get<0>(info.param)].name + "_" +
+                                  formulations()[std::get<1>(info.param)].name;
+                         });
+#endif
+
+}  // namespace
+}  // namespace shoal
