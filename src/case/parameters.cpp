@@ -49,8 +49,8 @@ std::vector<ParamDef> build_table() {
        {{"none", 0}, {"molteni", 1}, {"fourtakas", 2}, {"fourtakasfull", 3}}},
       {"DensityDTvalue", P::Real, "0.1", 0, 1, "-", "delta coefficient of density diffusion.", {}},
       {"Shifting", P::Enum, "none", 0, kInf, "-",
-       "Standard shifting: none, ignore walls (nobound), ignore fixed walls (nofixed), full. 4 (advanced) is not "
-       "implemented yet.",
+       "Shifting: none; standard ignoring walls (nobound), ignoring fixed walls (nofixed), full; advanced (free-surface "
+       "detection, tangential shift near the surface; Symplectic only).",
        {{"none", 0}, {"nobound", 1}, {"nofixed", 2}, {"full", 3}, {"advanced", 4}}},
       {"ShiftCoef", P::Real, "-2", -1000, 1000, "-", "A of standard shifting (negative: down the concentration gradient).", {}},
       {"ShiftTFS", P::Real, "0", 0, 3, "-",
@@ -58,6 +58,7 @@ std::vector<ParamDef> build_table() {
       {"ShiftForm", P::Enum, "skillen", 0, kInf, "-",
        "Shifting magnitude: skillen (A h |u| dt, Skillen et al. 2013) or lind (A h^2, Lind et al. 2012).",
        {{"skillen", 0}, {"lind", 1}}},
+      {"ShiftAdvCoef", P::Real, "-0.01", -1, 0, "-", "A of advanced shifting: dx = A h min(h, d_fs) s (negative).", {}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},
       {"TimeOut", P::Real, "", 1e-7, 1e7, "s", "Interval between particle outputs.", {}},
@@ -142,7 +143,6 @@ std::string suggest_key(const std::string& key, const std::vector<std::string>& 
 
 std::string unsupported_reason(const std::string& key) {
   static const std::map<std::string, std::string> planned = {
-      {"ShiftAdvCoef", "advanced shifting is not implemented yet"},
       {"ShiftAdvALE", "ALE terms are not implemented yet"},
       {"ShiftAdvNCPress", "non-conservative pressure is not implemented yet"},
       {"DivCleanKp", "divergence cleaning is not implemented yet"},

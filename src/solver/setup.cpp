@@ -61,14 +61,16 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   f.diffusion = DiffusionKind(p.integer("DensityDT"));
   f.diffusion_delta = p.number("DensityDTvalue");
   f.shifting = p.integer("Shifting");
-  if (f.shifting == 4)
-    fail("Shifting", "advanced shifting (4) is not implemented yet", "use nobound (1), nofixed (2) or full (3)");
+  f.shift_adv_coef = p.number("ShiftAdvCoef");
   f.shift_coef = p.number("ShiftCoef");
   f.shift_tfs = p.number("ShiftTFS");
   f.shift_lind = p.integer("ShiftForm") == 1;
   if (f.shift_tfs >= spec.dim) fail("ShiftTFS", "must be below the dimension (div r of a full support is dim)");
   f.step = StepAlgorithm(p.integer("StepAlgorithm"));
   f.verlet_steps = p.integer("VerletSteps");
+  if (f.advanced_shifting() && f.step == StepAlgorithm::Verlet)
+    fail("Shifting", "advanced shifting needs the Symplectic scheme (its free-surface pass runs at the predictor)",
+         "set StepAlgorithm=symplectic");
   f.cfl = p.number("CFLnumber");
   f.dt_ini = p.number("DtIni") > 0 ? p.number("DtIni") : c.h / c.c0;
   f.dt_min = p.number("DtMin") > 0 ? p.number("DtMin") : p.number("CoefDtMin") * c.h / c.c0;

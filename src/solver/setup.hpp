@@ -31,7 +31,9 @@ struct Formulation {
   double visco_value = 0, visco_bound_factor = 1;
   DiffusionKind diffusion = DiffusionKind::None;
   double diffusion_delta = 0.1;
-  int shifting = 0;  // 0 none, 1 ignore walls, 2 ignore fixed walls, 3 full
+  int shifting = 0;  // 0 none, 1 ignore walls, 2 ignore fixed walls, 3 full, 4 advanced
+  double shift_adv_coef = -0.01;
+  bool advanced_shifting() const { return shifting == 4; }
   double shift_coef = -2, shift_tfs = 0;
   bool shift_lind = false;
   StepAlgorithm step = StepAlgorithm::Symplectic;

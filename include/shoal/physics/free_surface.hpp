@@ -96,9 +96,11 @@ SHOAL_HD inline bool in_scan_region(const Vec3f& d_ba, const Vec3f& n, real h, b
 // Per-particle result of the detection, kept for the shifting of the next step.
 struct SurfaceState {
   Vec3f normal;
+  Vec3f grad_c;    // sum_b V_b grad_a W_ab over fluid and wall neighbours
   real d_min = 0;  // distance to the nearest surface particle (2h when none is within the support)
   std::uint8_t type = kIsolated;
   bool touches_wall = false;
+  bool sharp = false;  // a surface particle with a surface neighbour whose normal is > 30 degrees away
 };
 
 }  // namespace shoal

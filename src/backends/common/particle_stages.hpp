@@ -28,12 +28,14 @@ SHOAL_HD inline void predictor(std::uint8_t type, Vec3d& pos, Vec3f& vel, real& 
 }
 
 // Symplectic corrector from the saved t^n state (pos0, vel0, rho0) with the t^{n+1/2} interaction; standard
-// shifting (shift != nullptr) is added here with the predicted velocity and the full step (as DualSPHysics).
+// shifting (shift != nullptr) is added here with the predicted velocity and the full step (as DualSPHysics),
+// advanced shifting as the displacement computed at the predictor (advanced != nullptr).
 SHOAL_HD inline void corrector(std::uint8_t type, const Vec3d& pos0, const Vec3f& vel0, real rho0, Vec3d& pos, Vec3f& vel,
                                real& rho, const Vec3f& ace, real drho, const ShiftAccum* shift, const ShiftLaw& law,
-                               const Params& p) {
+                               const Vec3f* advanced, const Params& p) {
   if (type == kFluid) {
-    const Vec3f ds = shift ? law.displacement(*shift, norm(vel), p.dt) : Vec3f();
+    Vec3f ds = shift ? law.displacement(*shift, norm(vel), p.dt) : Vec3f();
+    if (advanced) ds += *advanced;
     const auto s = integrate::symplectic_corrector({pos0, vel0, rho0}, ace, drho, rho, p.gravity, p.dt);
     pos = s.pos + Vec3d(ds); vel = s.vel; rho = s.rho;
   } else {

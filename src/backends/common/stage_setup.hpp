@@ -1,6 +1,8 @@
 // Host-side construction of the per-particle stage parameters from a SimulationSetup (both backends).
 #pragma once
+#include "backends/common/free_surface_particle.hpp"
 #include "backends/common/particle_stages.hpp"
+#include "shoal/physics/shifting_advanced.hpp"
 #include "solver/setup.hpp"
 
 namespace shoal {
@@ -14,6 +16,27 @@ inline ShiftLaw make_shift_law(const SimulationSetup& s) {
   law.dim = real(s.constants.dim);
   law.max_step = real(0.1 * s.constants.dp);
   return law;
+}
+
+inline AdvancedShiftLaw make_advanced_shift_law(const SimulationSetup& s) {
+  AdvancedShiftLaw law;
+  law.coef = real(s.formulation.shift_adv_coef);
+  law.h = real(s.constants.h);
+  law.max_step = real(0.1 * s.constants.dp);
+  law.two_d = s.constants.dim == 2;
+  return law;
+}
+
+inline SurfaceParams make_surface_params(const SimulationSetup& s) {
+  SurfaceParams p;
+  const Constants& c = s.constants;
+  p.h = real(c.h);
+  p.support2 = real(c.support() * c.support());
+  p.mass_fluid = real(c.mass_fluid);
+  p.mass_bound = real(c.mass_bound);
+  p.two_d = c.dim == 2;
+  p.thresholds = SurfaceThresholds::for_dim(c.dim);
+  return p;
 }
 
 inline stage::Limits make_limits(const SimulationSetup& s, const Vec3d& domain_min, const Vec3d& domain_max) {

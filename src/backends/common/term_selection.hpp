@@ -33,7 +33,8 @@ auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, con
 
 template <class F, class K, class V, class D>
 auto with_shifting(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d) {
-  if (s.formulation.shifting == 0) return build(s, f, k, v, d, NoShifting{});
+  // Advanced shifting (4) needs no sums in the force loop: its own pre-interaction pass computes them.
+  if (s.formulation.shifting == 0 || s.formulation.advanced_shifting()) return build(s, f, k, v, d, NoShifting{});
   StandardShifting shift;
   shift.mode = s.formulation.shifting;
   return build(s, f, k, v, d, shift);

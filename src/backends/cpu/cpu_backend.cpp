@@ -13,6 +13,7 @@
 #include "backends/common/term_selection.hpp"
 #include "backends/common/stage_setup.hpp"
 #include "backends/cpu/forces.hpp"
+#include "backends/cpu/free_surface_pass.hpp"
 #include "shoal/physics/eos.hpp"
 #include "solver/backend.hpp"
 
@@ -62,6 +63,13 @@ class CpuBackend final : public Backend {
     if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
     cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim, kCellDivisor);
     shift_law_ = make_shift_law(s);
+    advanced_ = s.formulation.advanced_shifting();
+    if (advanced_) {
+      adv_law_ = make_advanced_shift_law(s);
+      surface_params_ = make_surface_params(s);
+      wendland_ = WendlandC2(s.constants.h, s.constants.dim);
+      cubic_ = CubicSpline(s.constants.h, s.constants.dim);
+    }
     limits_ = make_limits(s, domain_min, domain_max);
   }
 
@@ -90,7 +98,8 @@ class CpuBackend final : public Backend {
   std::size_t size() const override { return pos_.size(); }
   std::size_t memory_bytes() const override {
     const std::size_t per = sizeof(Vec3d) * 2 + sizeof(Vec3f) * 5 + sizeof(real) * 6 + 1 + 4 * 3;
-    return per * size() + cells_.cell_begin().size() * 4 + shift_.capacity() * sizeof(ShiftAccum);
+    return per * size() + cells_.cell_begin().size() * 4 + shift_.capacity() * sizeof(ShiftAccum) +
+           surface_.capacity() * sizeof(SurfaceState) + adv_shift_.capacity() * sizeof(Vec3f);
   }
 
   StepMaxima interact() override {
@@ -111,6 +120,7 @@ class CpuBackend final : public Backend {
   }
 
   void symplectic_predictor(double dt) override {
+    if (advanced_) advanced_shift_pass();
     pos0_ = pos_; vel0_ = vel_; rho0_ = rho_;
     const stage::Params p = params(dt);
     const long n = long(size());
@@ -127,7 +137,7 @@ class CpuBackend final : public Backend {
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i)
       stage::corrector(type_[i], pos0_[i], vel0_[i], rho0_[i], pos_[i], vel_[i], rho_[i], ace_[i], drho_[i],
-                       shifting ? &shift_[i] : nullptr, shift_law_, p);
+                       shifting ? &shift_[i] : nullptr, shift_law_, advanced_ ? &adv_shift_[i] : nullptr, p);
     predicted_ = false;
   }
 
@@ -215,6 +225,19 @@ class CpuBackend final : public Backend {
 
   stage::Params params(double dt) const { return make_stage_params(setup_, dt); }
 
+  // Advanced shifting: the free-surface pass on the state at t^n (sorted, with 1/rho from the last
+  // interaction) and the displacement the corrector will add.
+  void advanced_shift_pass() {
+    const InteractionInput in{std::uint32_t(size()), pos_.data(), vel_.data(), rho_.data(), press_.data(),
+                              inv_rho_.data(), type_.data()};
+    if (setup_.formulation.kernel == KernelKind::Wendland) detect_free_surface(wendland_, surface_params_, cells_, in, surface_);
+    else detect_free_surface(cubic_, surface_params_, cells_, in, surface_);
+    adv_shift_.resize(size());
+    const long n = long(size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) adv_shift_[i] = type_[i] == kFluid ? adv_law_.displacement(surface_[i]) : Vec3f();
+  }
+
   void sort_by_cell() {
     cells_.build(pos_, order_);
     permute(pos_, order_, scratch_d3_);
@@ -234,6 +257,7 @@ class CpuBackend final : public Backend {
       permute(pos0_, order_, scratch_d3_);
       permute(vel0_, order_, scratch_f3_);
       permute(rho0_, order_, scratch_f_);
+      if (advanced_) permute(adv_shift_, order_, scratch_f3_);
     }
   }
 
@@ -266,6 +290,13 @@ class CpuBackend final : public Backend {
   std::vector<ShiftAccum> shift_;
   ShiftLaw shift_law_;
   stage::Limits limits_;
+  bool advanced_ = false;  // advanced shifting: the arrays below exist only then
+  AdvancedShiftLaw adv_law_;
+  SurfaceParams surface_params_;
+  WendlandC2 wendland_;
+  CubicSpline cubic_;
+  std::vector<SurfaceState> surface_;
+  std::vector<Vec3f> adv_shift_;
 };
 
 }  // namespace

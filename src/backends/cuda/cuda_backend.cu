@@ -66,6 +66,8 @@ class CudaBackend final : public Backend {
   CudaBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
               const Vec3d& domain_max)
       : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0) {
+    if (s.formulation.advanced_shifting())
+      throw std::runtime_error("advanced shifting (Shifting=4) runs on the CPU backend only so far");
     int count = 0;
     const cudaError_t e = cudaGetDeviceCount(&count);
     if (e != cudaSuccess || count == 0)

@@ -21,7 +21,7 @@ __global__ void corrector_kernel(std::uint32_t n, const std::uint8_t* type, cons
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n)
     stage::corrector(type[i], pos0[i], vel0[i], rho0[i], pos[i], vel[i], rho[i], ace[i], drho[i],
-                     shift ? shift + i : nullptr, law, p);
+                     shift ? shift + i : nullptr, law, nullptr, p);
 }
 
 __global__ void verlet_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* pos, Vec3f* vel, real* rho,
