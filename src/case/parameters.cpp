@@ -58,6 +58,9 @@ std::vector<ParamDef> build_table() {
       {"ShiftForm", P::Enum, "skillen", 0, kInf, "-",
        "Shifting magnitude: skillen (A h |u| dt, Skillen et al. 2013) or lind (A h^2, Lind et al. 2012).",
        {{"skillen", 0}, {"lind", 1}}},
+      {"SaveFreeSurface", P::Int, "0", 0, 1, "-",
+       "1: write the free-surface type (0 interior, 1 near, 2 surface, 3 isolated) and normal of advanced shifting "
+       "to the particle output.", {}},
       {"ShiftAdvCoef", P::Real, "-0.01", -1, 0, "-", "A of advanced shifting: dx = A h min(h, d_fs) s (negative).", {}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},

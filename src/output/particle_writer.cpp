@@ -84,9 +84,14 @@ void ParticleWriter::write(const Particles& p, const Constants& c, double time, 
   write_dataset(file, "type", H5T_NATIVE_UINT8, p.type.data(), n, 1);
   write_dataset(file, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
   write_dataset(file, "connectivity", H5T_NATIVE_UINT32, connectivity.data(), n, 1);
+  const bool surface = p.surface_type.size() == n && p.surface_normal.size() == n;
+  if (surface) {
+    write_dataset(file, "surface_type", H5T_NATIVE_UINT8, p.surface_type.data(), n, 1);
+    write_dataset(file, "surface_normal", H5T_NATIVE_FLOAT, p.surface_normal.data(), n, 3);
+  }
   check(H5Fclose(file), "close " + tmp);
   commit_file(tmp, path);
-  frames_.push_back({rel, time, std::size_t(n)});
+  frames_.push_back({rel, time, std::size_t(n), surface});
   write_xdmf();
 }
 
@@ -117,8 +122,13 @@ void ParticleWriter::write_xdmf() const {
       << "    <Attribute Name=\"density\" AttributeType=\"Scalar\" Center=\"Node\">"
       << item(n.c_str(), "Float", 4, "density") << "</Attribute>\n"
       << "    <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << item(n.c_str(), "Float", 4, "pressure") << "</Attribute>\n"
-      << "   </Grid>\n";
+      << item(n.c_str(), "Float", 4, "pressure") << "</Attribute>\n";
+    if (f.surface)
+      x << "    <Attribute Name=\"surface_type\" AttributeType=\"Scalar\" Center=\"Node\">"
+        << item(n.c_str(), "UChar", 1, "surface_type") << "</Attribute>\n"
+        << "    <Attribute Name=\"surface_normal\" AttributeType=\"Vector\" Center=\"Node\">"
+        << item(n3.c_str(), "Float", 4, "surface_normal") << "</Attribute>\n";
+    x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";
   write_file_atomic(dir_ + "/particles.xdmf", x.str());
@@ -140,6 +150,11 @@ ParticleFrame read_particle_frame(const std::string& path) {
   f.pressure = read_dataset<real>(file, "pressure", H5T_NATIVE_FLOAT, 1);
   f.particles.type = read_dataset<std::uint8_t>(file, "type", H5T_NATIVE_UINT8, 1);
   f.particles.id = read_dataset<std::uint32_t>(file, "id", H5T_NATIVE_UINT32, 1);
+  std::vector<float> normal;
+  if (H5Lexists(file, "surface_type", H5P_DEFAULT) > 0) {
+    f.particles.surface_type = read_dataset<std::uint8_t>(file, "surface_type", H5T_NATIVE_UINT8, 1);
+    normal = read_dataset<float>(file, "surface_normal", H5T_NATIVE_FLOAT, 3);
+  }
   H5Fclose(file);
   const std::size_t n = f.particles.id.size();
   f.particles.pos.resize(n);
@@ -148,6 +163,7 @@ ParticleFrame read_particle_frame(const std::string& path) {
     f.particles.pos[i] = Vec3d(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
     f.particles.vel[i] = Vec3f(vel[3 * i], vel[3 * i + 1], vel[3 * i + 2]);
   }
+  for (std::size_t i = 0; i + 2 < normal.size(); i += 3) f.particles.surface_normal.emplace_back(normal[i], normal[i + 1], normal[i + 2]);
   return f;
 }
 

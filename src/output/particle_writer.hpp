@@ -1,7 +1,8 @@
 // Particle output: one HDF5 file per output step (particles/step_NNNN.h5, each written atomically) and
 // particles.xdmf, the index ParaView opens as a time series (rewritten atomically after each step).
 // Datasets: position (N x 3, float64), velocity (N x 3, float32), density, pressure (float32),
-// type (uint8: 0 fluid, 1 fixed boundary, 2 moving boundary), id (uint32), connectivity (0..N-1).
+// type (uint8: 0 fluid, 1 fixed boundary, 2 moving boundary), id (uint32), connectivity (0..N-1); with
+// SaveFreeSurface=1 also surface_type (uint8) and surface_normal (N x 3, float32).
 #pragma once
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ class ParticleWriter {
   int frames() const { return int(frames_.size()); }
 
  private:
-  struct Frame { std::string file; double time; std::size_t n; };
+  struct Frame { std::string file; double time; std::size_t n; bool surface; };
   void write_xdmf() const;
   std::string dir_;
   std::vector<Frame> frames_;

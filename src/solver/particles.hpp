@@ -19,6 +19,10 @@ struct Particles {
   std::vector<std::uint8_t> type;
   std::vector<std::uint32_t> id;
   std::vector<std::uint8_t> body;  // moving boundaries: 1 + index of their motion; 0 otherwise
+  // Free-surface state (advanced shifting with SaveFreeSurface=1 only; empty otherwise): 0 interior,
+  // 1 near the surface, 2 surface, 3 isolated; the unit normal (zero for interior particles).
+  std::vector<std::uint8_t> surface_type;
+  std::vector<Vec3f> surface_normal;
 
   std::size_t size() const { return pos.size(); }
   void push(const Vec3d& p, const Vec3f& v, real density, std::uint8_t t, std::uint32_t i, std::uint8_t b = 0) {

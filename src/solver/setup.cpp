@@ -91,6 +91,9 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   r.backend = BackendKind(p.integer("backend"));
   r.threads = p.integer("threads");
   r.gpu = p.integer("gpu");
+  r.save_free_surface = p.integer("SaveFreeSurface") == 1;
+  if (r.save_free_surface && !f.advanced_shifting())
+    fail("SaveFreeSurface", "the free surface is detected only with advanced shifting", "set Shifting=advanced");
   return s;
 }
 

@@ -47,6 +47,7 @@ struct RunSettings {
   BackendKind backend = BackendKind::Cpu;
   int threads = 0;
   int gpu = 0;  // CUDA device index
+  bool save_free_surface = false;
 };
 
 struct SimulationSetup {

@@ -14,7 +14,7 @@
 //    water at rest; the 10 % absorbs the +-6 % output-to-output fluctuation of the settled state). The CI matrix runs 8 s; the slow matrix runs 60 s, and
 //    there this check FAILS today: from t ~ 9.5 s the square initial lattice reorganises and the kinetic
 //    energy grows ~180x by t = 26 s (max |u| 2 cm/s) — a known open defect (docs/stability.md, issue 10).
-// Formulations: standard (no shifting) and Skillen shifting; advanced shifting, ALE, NC pressure and
+// Formulations: standard (no shifting), Skillen shifting, advanced shifting; ALE, NC pressure and
 // divergence cleaning join the matrix as they land (docs/stability.md).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -137,6 +137,7 @@ const std::vector<Formulation>& formulations() {
   static const std::vector<Formulation> f = {
       {"standard", {}},
       {"skillen", {{"Shifting", "nofixed"}, {"ShiftCoef", "-2"}, {"ShiftTFS", "1.5"}}},
+      {"advanced", {{"Shifting", "advanced"}}},
   };
   return f;
 }
@@ -203,7 +204,7 @@ TEST_P(Stability, StaysStable) {
   check_stable(ci_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, 6), ::testing::Range(0, 2)),
+INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, 6), ::testing::Range(0, 3)),
                          [](const auto& info) {
                            return ci_cases()[std::get<0>(info.param)].name + "_" +
                                   formulations()[std::get<1>(info.param)].name;
@@ -221,7 +222,7 @@ TEST_P(StabilitySlow, StaysStable) {
   check_stable(slow_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, 2), ::testing::Range(0, 2)),
+INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, 2), ::testing::Range(0, 3)),
                          [](const auto& info) {
                            return slow_cases()[std::get<0>(info.param)].name + "_" +
                                   formulations()[std::get<1>(info.param)].name;

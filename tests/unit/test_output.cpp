@@ -10,6 +10,7 @@
 #include "case/loader.hpp"
 #include "output/particle_writer.hpp"
 #include "shoal/physics/eos.hpp"
+#include "shoal/physics/free_surface.hpp"
 #include "solver/simulation.hpp"
 #include "support/test_cases.hpp"
 
@@ -89,6 +90,49 @@ TEST(Output, XdmfIndexesEveryStep) {
   const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("\"status\": \"finished\""), std::string::npos);
   EXPECT_NE(json.find("\"density_diffusion\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// SaveFreeSurface=1 (advanced shifting): surface_type and surface_normal reach the HDF5 files and the XDMF
+// index; the still-water top layer reads back as surface (type 2) with upward normals. Off by default.
+TEST(Output, FreeSurfaceFieldsOnlyWhenAskedFor) {
+  for (const bool save : {false, true}) {
+    const fs::path dir = fresh_dir(save ? "surface_on" : "surface_off");
+    std::string extra = "<parameter key=\"Shifting\" value=\"advanced\"/>";
+    if (save) extra += "<parameter key=\"SaveFreeSurface\" value=\"1\"/>";
+    Simulation sim(load_case_from_string(testing::tank_case_2d(0.4, 0.2, 0.02, extra), "surface.xml",
+                                         {{"TimeOut", "1e-7"}}));
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    opt.quiet = true;
+    opt.max_steps = 2;
+    ASSERT_EQ(sim.run(opt).status, "finished");
+    const ParticleFrame f = read_particle_frame((dir / "particles" / "step_0002.h5").string());
+    std::ifstream xdmf(dir / "particles.xdmf");
+    const std::string text((std::istreambuf_iterator<char>(xdmf)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("surface_normal") != std::string::npos, save);
+    if (!save) {
+      EXPECT_TRUE(f.particles.surface_type.empty());
+      continue;
+    }
+    ASSERT_EQ(f.particles.surface_type.size(), f.particles.id.size());
+    ASSERT_EQ(f.particles.surface_normal.size(), f.particles.id.size());
+    int top = 0;
+    for (std::size_t i = 0; i < f.particles.id.size(); ++i) {
+      if (f.particles.type[i] != kFluid || f.particles.pos[i].z < 0.2 - 0.02) continue;
+      const double x = f.particles.pos[i].x;
+      if (x < 0.05 || x > 0.35) continue;  // away from the corners
+      ++top;
+      EXPECT_EQ(f.particles.surface_type[i], kSurface) << "x = " << x;
+      EXPECT_GT(f.particles.surface_normal[i].z, 0.99f);
+    }
+    EXPECT_GE(top, 14);
+  }
 }
 
 }  // namespace

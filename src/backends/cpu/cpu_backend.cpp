@@ -94,6 +94,17 @@ class CpuBackend final : public Backend {
     p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
     if (has_bodies_) p.body = body_;
     else p.body.assign(size(), 0);
+    p.surface_type.clear();
+    p.surface_normal.clear();
+    if (advanced_ && setup_.run.save_free_surface) {
+      const bool known = surface_.size() == size();  // before the first step nothing is classified yet
+      p.surface_type.resize(size(), kIsolated);
+      p.surface_normal.resize(size());
+      for (std::size_t i = 0; known && i < size(); ++i) {
+        p.surface_type[i] = surface_[i].type;
+        p.surface_normal[i] = surface_[i].normal;
+      }
+    }
   }
   std::size_t size() const override { return pos_.size(); }
   std::size_t memory_bytes() const override {
@@ -257,7 +268,10 @@ class CpuBackend final : public Backend {
       permute(pos0_, order_, scratch_d3_);
       permute(vel0_, order_, scratch_f3_);
       permute(rho0_, order_, scratch_f_);
-      if (advanced_) permute(adv_shift_, order_, scratch_f3_);
+      if (advanced_) {
+        permute(adv_shift_, order_, scratch_f3_);
+        permute(surface_, order_, scratch_surface_);
+      }
     }
   }
 
@@ -295,7 +309,7 @@ class CpuBackend final : public Backend {
   SurfaceParams surface_params_;
   WendlandC2 wendland_;
   CubicSpline cubic_;
-  std::vector<SurfaceState> surface_;
+  std::vector<SurfaceState> surface_, scratch_surface_;
   std::vector<Vec3f> adv_shift_;
 };
 
