@@ -117,13 +117,21 @@ TEST(Shifting, OffAllocatesNothing) {
   EXPECT_NE(on.backend_name().find("standard shifting"), std::string::npos);
 }
 
-TEST(Shifting, AdvancedIsRefusedClearly) {
-  try {
-    Simulation s(load_case_from_string(testing::tank_case_2d(0.4, 0.2, 0.02), "s.xml", {{"Shifting", "4"}}));
-    FAIL();
-  } catch (const CaseError& e) {
-    EXPECT_NE(std::string(e.what()).find("advanced shifting (4) is not implemented yet"), std::string::npos);
-  }
+// Advanced shifting's free-surface pass belongs to the Symplectic predictor: with Verlet it is an error,
+// as is asking for the free-surface output without it.
+TEST(Shifting, AdvancedNeedsSymplecticAndSaveFreeSurfaceNeedsAdvanced) {
+  const auto message = [](const std::vector<std::pair<std::string, std::string>>& set) {
+    try {
+      Simulation s(load_case_from_string(testing::tank_case_2d(0.4, 0.2, 0.02), "s.xml", set));
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({{"Shifting", "4"}, {"StepAlgorithm", "verlet"}}).find("advanced shifting needs the Symplectic"),
+            std::string::npos);
+  EXPECT_NE(message({{"SaveFreeSurface", "1"}}).find("only with advanced shifting"), std::string::npos);
+  EXPECT_EQ(message({{"Shifting", "advanced"}, {"SaveFreeSurface", "1"}}), "no error");
 }
 
 }  // namespace
