@@ -126,15 +126,16 @@ TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
   EXPECT_LT(d.rho, 1e-3);
 }
 
-// The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity and the cubic
-// spline: every term combination the dispatcher can pick runs the same code on both sides.
+// The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity, the cubic spline
+// and advanced shifting (its free-surface pass): every term combination the dispatcher can pick runs the
+// same code on both sides.
 TEST(CudaBackend, OtherTermsMatchCpu) {
   SKIP_WITHOUT_GPU();
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
   const std::vector<std::pair<std::string, std::string>> common = {
       {"dp", "0.02"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "full"}, {"DensityDT", "fourtakas"}};
   for (const auto& extra : std::vector<std::vector<std::pair<std::string, std::string>>>{
-           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}}) {
+           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}}}) {
     auto set = common;
     set.insert(set.end(), extra.begin(), extra.end());
     auto cpu_set = set, gpu_set = set;

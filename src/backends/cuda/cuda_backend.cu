@@ -66,8 +66,6 @@ class CudaBackend final : public Backend {
   CudaBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
               const Vec3d& domain_max)
       : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0) {
-    if (s.formulation.advanced_shifting())
-      throw std::runtime_error("advanced shifting (Shifting=4) runs on the CPU backend only so far");
     int count = 0;
     const cudaError_t e = cudaGetDeviceCount(&count);
     if (e != cudaSuccess || count == 0)
@@ -84,6 +82,11 @@ class CudaBackend final : public Backend {
     cells_.configure(make_grid(grid_min, grid_max, s.constants.support(), s.constants.dim, SHOAL_CELL_DIVISOR),
                      SHOAL_CELL_DIVISOR);
     shift_law_ = make_shift_law(s);
+    advanced_ = s.formulation.advanced_shifting();
+    if (advanced_) {
+      adv_law_ = make_advanced_shift_law(s);
+      surface_params_ = make_surface_params(s);
+    }
     limits_ = make_limits(s, domain_min, domain_max);
     counters_.resize(3);
     if (!s.damping.empty()) {
@@ -123,6 +126,17 @@ class CudaBackend final : public Backend {
     pos_.download(p.pos); vel_.download(p.vel); rho_.download(p.rho); type_.download(p.type); id_.download(p.id);
     if (has_bodies_) body_.download(p.body);
     else p.body.assign(n_, 0);
+    p.surface_type.clear();
+    p.surface_normal.clear();
+    if (advanced_ && setup_.run.save_free_surface) {
+      p.surface_type.assign(n_, kIsolated);
+      p.surface_normal.assign(n_, Vec3f());
+      if (surface_.size() == n_) {  // before the first step nothing is classified yet
+        std::vector<SurfaceState> s;
+        surface_.download(s);
+        for (std::uint32_t i = 0; i < n_; ++i) { p.surface_type[i] = s[i].type; p.surface_normal[i] = s[i].normal; }
+      }
+    }
   }
   std::size_t size() const override { return n_; }
   std::size_t memory_bytes() const override {
@@ -130,7 +144,8 @@ class CudaBackend final : public Backend {
            pos0_.bytes() + vel0_.bytes() + rho0_.bytes() + pos_prev_.bytes() + vel_prev_.bytes() + rho_prev_.bytes() +
            ace_.bytes() + drho_.bytes() + press_.bytes() + inv_rho_.bytes() + shift_.bytes() + order_.bytes() +
            scratch_d3_.bytes() + scratch_f3_.bytes() + scratch_f_.bytes() + scratch_u8_.bytes() + scratch_u32_.bytes() +
-           cells_.bytes();
+           cells_.bytes() + classified_.bytes() + surface_.bytes() + scratch_surface_.bytes() + surface_type_.bytes() +
+           adv_shift_.bytes();
   }
 
   StepMaxima interact() override {
@@ -142,6 +157,7 @@ class CudaBackend final : public Backend {
   }
 
   void symplectic_predictor(double dt) override {
+    if (advanced_) advanced_shift_pass();
     pos0_.copy_from(pos_); vel0_.copy_from(vel_); rho0_.copy_from(rho_);
     if (n_) cuda::predictor_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos_.data(), vel_.data(), rho_.data(),
                                                              ace_.data(), drho_.data(), make_stage_params(setup_, dt));
@@ -155,6 +171,7 @@ class CudaBackend final : public Backend {
       cuda::corrector_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos0_.data(), vel0_.data(), rho0_.data(),
                                                            pos_.data(), vel_.data(), rho_.data(), ace_.data(), drho_.data(),
                                                            forces_.shifting ? shift_.data() : nullptr, shift_law_,
+                                                           advanced_ ? adv_shift_.data() : nullptr,
                                                            make_stage_params(setup_, dt));
     check(cudaGetLastError(), "corrector");
     predicted_ = false;
@@ -273,6 +290,34 @@ class CudaBackend final : public Backend {
   }
 
  private:
+  // Advanced shifting: the free-surface pass on the state at t^n (sorted, 1/rho from the last interaction)
+  // and the displacement the corrector adds.
+  void advanced_shift_pass() {
+    if (n_ == 0) return;
+    const InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
+    const NeighbourCells cells{cells_.geometry(), cells_.span(), cells_.cell_begin()};
+    classified_.resize(n_);
+    surface_type_.resize(n_);
+    surface_.resize(n_);
+    adv_shift_.resize(n_);
+    const unsigned grid = blocks_for(n_);
+    const Constants& c = setup_.constants;
+    if (setup_.formulation.kernel == KernelKind::Wendland) {
+      const WendlandC2 w(c.h, c.dim);
+      cuda::surface_classify_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data());
+      cuda::surface_scan_kernel<<<grid, kThreads>>>(surface_params_, cells, in, classified_.data(), surface_type_.data());
+      cuda::surface_smooth_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data(),
+                                                      surface_type_.data(), surface_.data(), adv_law_, adv_shift_.data());
+    } else {
+      const CubicSpline w(c.h, c.dim);
+      cuda::surface_classify_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data());
+      cuda::surface_scan_kernel<<<grid, kThreads>>>(surface_params_, cells, in, classified_.data(), surface_type_.data());
+      cuda::surface_smooth_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data(),
+                                                      surface_type_.data(), surface_.data(), adv_law_, adv_shift_.data());
+    }
+    check(cudaGetLastError(), "free-surface pass");
+  }
+
   static float bits_to_float(unsigned u) {
     float f;
     std::memcpy(&f, &u, sizeof f);
@@ -315,6 +360,10 @@ class CudaBackend final : public Backend {
       permute(pos0_, scratch_d3_, order_);
       permute(vel0_, scratch_f3_, order_);
       permute(rho0_, scratch_f_, order_);
+      if (advanced_) {
+        permute(adv_shift_, scratch_f3_, order_);
+        permute(surface_, scratch_surface_, order_);
+      }
     }
   }
 
@@ -336,6 +385,12 @@ class CudaBackend final : public Backend {
   DeviceArray<ShiftAccum> shift_;
   DeviceArray<unsigned> counters_;
   DeviceArray<DampingZone> zones_;
+  bool advanced_ = false;  // advanced shifting: the arrays below exist only then
+  AdvancedShiftLaw adv_law_;
+  SurfaceParams surface_params_;
+  DeviceArray<SurfaceState> classified_, surface_, scratch_surface_;
+  DeviceArray<std::uint8_t> surface_type_;
+  DeviceArray<Vec3f> adv_shift_;
 };
 
 }  // namespace

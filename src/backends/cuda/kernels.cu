@@ -17,11 +17,11 @@ __global__ void predictor_kernel(std::uint32_t n, const std::uint8_t* type, Vec3
 
 __global__ void corrector_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos0, const Vec3f* vel0,
                                  const real* rho0, Vec3d* pos, Vec3f* vel, real* rho, const Vec3f* ace, const real* drho,
-                                 const ShiftAccum* shift, ShiftLaw law, stage::Params p) {
+                                 const ShiftAccum* shift, ShiftLaw law, const Vec3f* advanced, stage::Params p) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n)
     stage::corrector(type[i], pos0[i], vel0[i], rho0[i], pos[i], vel[i], rho[i], ace[i], drho[i],
-                     shift ? shift + i : nullptr, law, nullptr, p);
+                     shift ? shift + i : nullptr, law, advanced ? advanced + i : nullptr, p);
 }
 
 __global__ void verlet_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* pos, Vec3f* vel, real* rho,
@@ -31,6 +31,12 @@ __global__ void verlet_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* 
   if (i < n)
     stage::verlet(type[i], pos[i], vel[i], rho[i], pos_prev[i], vel_prev[i], rho_prev[i], ace[i], drho[i],
                   shift ? shift + i : nullptr, law, p, euler);
+}
+
+__global__ void surface_scan_kernel(SurfaceParams p, NeighbourCells cells, InteractionInput in,
+                                    const SurfaceState* classified, std::uint8_t* type) {
+  const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a < in.n) type[a] = surface_scan(p, cells, in, classified, a);
 }
 
 __global__ void scan_invalid_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos, const Vec3f* vel,

@@ -3,12 +3,14 @@
 #pragma once
 #include <cstdint>
 
+#include "backends/common/free_surface_particle.hpp"
 #include "backends/common/particle_interaction.hpp"
 #include "backends/common/particle_stages.hpp"
 #include "backends/common/particle_view.hpp"
 #include "neighbours/grid_geometry.hpp"
 #include "shoal/physics/damping.hpp"
 #include "shoal/physics/eos.hpp"
+#include "shoal/physics/shifting_advanced.hpp"
 
 namespace shoal::cuda {
 
@@ -56,7 +58,7 @@ __global__ void predictor_kernel(std::uint32_t n, const std::uint8_t* type, Vec3
 
 __global__ void corrector_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos0, const Vec3f* vel0,
                                  const real* rho0, Vec3d* pos, Vec3f* vel, real* rho, const Vec3f* ace, const real* drho,
-                                 const ShiftAccum* shift, ShiftLaw law, stage::Params p);
+                                 const ShiftAccum* shift, ShiftLaw law, const Vec3f* advanced, stage::Params p);
 
 __global__ void verlet_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* pos, Vec3f* vel, real* rho,
                               Vec3d* pos_prev, Vec3f* vel_prev, real* rho_prev, const Vec3f* ace, const real* drho,
@@ -71,6 +73,28 @@ __global__ void move_bodies_kernel(std::uint32_t n, const std::uint8_t* body, co
 
 __global__ void damping_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos, Vec3f* vel,
                                const DampingZone* zones, int zone_count, double dt);
+
+// The free-surface pass of advanced shifting (backends/common/free_surface_particle.hpp), one kernel per gather.
+template <class Kernel>
+__global__ void surface_classify_kernel(Kernel w, SurfaceParams p, NeighbourCells cells, InteractionInput in,
+                                        SurfaceState* classified) {
+  const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a < in.n) classified[a] = surface_classify(w, p, cells, in, a);
+}
+
+__global__ void surface_scan_kernel(SurfaceParams p, NeighbourCells cells, InteractionInput in,
+                                    const SurfaceState* classified, std::uint8_t* type);
+
+template <class Kernel>
+__global__ void surface_smooth_kernel(Kernel w, SurfaceParams p, NeighbourCells cells, InteractionInput in,
+                                      const SurfaceState* classified, const std::uint8_t* type, SurfaceState* state,
+                                      AdvancedShiftLaw law, Vec3f* shift) {
+  const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a >= in.n) return;
+  const SurfaceState s = surface_smooth(w, p, cells, in, classified, type, a);
+  state[a] = s;
+  shift[a] = in.type[a] == kFluid ? law.displacement(s) : Vec3f();
+}
 
 template <class T>
 __global__ void gather_kernel(const T* src, T* dst, const std::uint32_t* order, std::uint32_t n) {
