@@ -20,6 +20,7 @@
 #include "neighbours/cell_list.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
+#include "support/csv.hpp"
 
 namespace shoal {
 namespace {
@@ -181,20 +182,7 @@ TEST(CudaBackend, TwentyMetresFromTheOriginLosesNoPrecision) {
   fs::remove_all(dir);
 }
 
-std::vector<std::vector<double>> read_csv(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> r;
-    std::string tok;
-    while (std::getline(ss, tok, ',')) r.push_back(std::strtod(tok.c_str(), nullptr));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using testing::read_csv;
 
 // PistonWaves (shipped case, dp 0.03) for 8 s — the first waves pass every gauge — on both backends: each
 // elevation gauge agrees within 1 % of H = 0.15 m at every sample (the criterion).

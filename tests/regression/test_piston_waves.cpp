@@ -22,27 +22,14 @@
 
 #include "case/loader.hpp"
 #include "solver/simulation.hpp"
+#include "support/csv.hpp"
 
 namespace shoal {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::vector<double>> read_csv(const fs::path& p, std::string* header = nullptr) {
-  std::ifstream in(p);
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  if (!std::getline(in, line)) return rows;
-  if (header) *header = line;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> r;
-    std::string tok;
-    while (std::getline(ss, tok, ',')) r.push_back(std::strtod(tok.c_str(), nullptr));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using testing::read_csv;
 
 class PistonWaves : public ::testing::Test {
  protected:

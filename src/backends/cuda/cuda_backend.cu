@@ -301,20 +301,15 @@ class CudaBackend final : public Backend {
     surface_.resize(n_);
     adv_shift_.resize(n_);
     const unsigned grid = blocks_for(n_);
+    const auto run = [&](const auto& w) {
+      cuda::surface_classify_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data());
+      cuda::surface_scan_kernel<<<grid, kThreads>>>(surface_params_, cells, in, classified_.data(), surface_type_.data());
+      cuda::surface_smooth_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data(),
+                                                      surface_type_.data(), surface_.data(), adv_law_, adv_shift_.data());
+    };
     const Constants& c = setup_.constants;
-    if (setup_.formulation.kernel == KernelKind::Wendland) {
-      const WendlandC2 w(c.h, c.dim);
-      cuda::surface_classify_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data());
-      cuda::surface_scan_kernel<<<grid, kThreads>>>(surface_params_, cells, in, classified_.data(), surface_type_.data());
-      cuda::surface_smooth_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data(),
-                                                      surface_type_.data(), surface_.data(), adv_law_, adv_shift_.data());
-    } else {
-      const CubicSpline w(c.h, c.dim);
-      cuda::surface_classify_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data());
-      cuda::surface_scan_kernel<<<grid, kThreads>>>(surface_params_, cells, in, classified_.data(), surface_type_.data());
-      cuda::surface_smooth_kernel<<<grid, kThreads>>>(w, surface_params_, cells, in, classified_.data(),
-                                                      surface_type_.data(), surface_.data(), adv_law_, adv_shift_.data());
-    }
+    if (setup_.formulation.kernel == KernelKind::Wendland) run(WendlandC2(c.h, c.dim));
+    else run(CubicSpline(c.h, c.dim));
     check(cudaGetLastError(), "free-surface pass");
   }
 
