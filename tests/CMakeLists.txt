@@ -55,4 +55,9 @@ if(SHOAL_VENV_PYTHON)
                    ${SHOAL_VENV_PYTHON} ${CMAKE_SOURCE_DIR}/tools/check_xdmf.py $<TARGET_FILE:shoal>
                    ${CMAKE_SOURCE_DIR}/cases/DamBreak2D.xml ${CMAKE_BINARY_DIR}/xdmf_check)
   set_tests_properties(xdmf_opens_in_vtk PROPERTIES LABELS unit)
+  # The Python tools (convergence batches and the accuracy-cost report): pytest, with an end-to-end batch.
+  add_test(NAME python_tools
+           COMMAND ${CMAKE_COMMAND} -E env SHOAL_BINARY=$<TARGET_FILE:shoal> MPLBACKEND=Agg
+                   ${SHOAL_VENV_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tools/tests)
+  set_tests_properties(python_tools PROPERTIES LABELS unit)
 endif()

@@ -34,6 +34,7 @@ need_pip=()
 .venv/bin/python3 -c 'import h5py' 2>/dev/null || need_pip+=(h5py)
 .venv/bin/python3 -c 'import matplotlib' 2>/dev/null || need_pip+=(matplotlib)
 .venv/bin/python3 -c 'import pyvista' 2>/dev/null || need_pip+=(pyvista vtk)
+.venv/bin/python3 -c 'import pytest' 2>/dev/null || need_pip+=(pytest)
 if ! .venv/bin/cmake --version 2>/dev/null | awk 'NR==1{split($3,v,"."); exit !((v[1]>3)||(v[1]==3&&v[2]>31)||(v[1]==3&&v[2]==31&&v[3]>=9))}'; then
   need_pip+=("cmake>=3.31.9")
 fi

@@ -1,0 +1,235 @@
+#!/usr/bin/env python3
+"""Batch convergence runs: every combination of dp x hdp x formulation of one case, with their accuracy
+and cost.
+
+usage: convergence.py CASE.xml --dp 0.03 0.015 [--hdp 2.0 1.5] --formulations std adv [--jobs N]
+                      [--backend cpu|cuda] [--threads N] [--set key=value ...] [--shoal build/shoal] -o DIR
+Each run goes to DIR/<form>_dp<dp>_hdp<hdp>/ through `shoal run --set ...`; a run whose run.json says
+"finished" is not run again, so an interrupted batch resumes. A progress line counts runs done and the ETA.
+At the end DIR/results.csv and DIR/results.json hold one row per run: particles, steps, wall time,
+particle-steps/s, machine and backend, and the case's accuracy metrics (metrics()). Formulation presets
+live in tools/formulations.json.
+"""
+import argparse
+import concurrent.futures as cf
+import csv
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import shoal_output as so  # noqa: E402
+
+
+def load_presets(path=os.path.join(HERE, "formulations.json")):
+    with open(path) as f:
+        presets = json.load(f)
+    presets.pop("_comment", None)
+    return presets
+
+
+def run_name(form, dp, hdp):
+    return f"{form}_dp{dp:g}" + (f"_hdp{hdp:g}" if hdp is not None else "")
+
+
+def finished(run_dir):
+    try:
+        return so.run_info(run_dir).get("status") == "finished"
+    except (OSError, ValueError):
+        return False
+
+
+def machine():
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{platform.node()} ({cpu}, {os.cpu_count()} cores)"
+
+
+# ---- metrics --------------------------------------------------------------------------------------
+
+def piston_metrics(run_dir, case_path, x_ref=6.5):
+    """Wave height and phase error at x_ref against second-order theory, and the height decay along the
+    tank (waves.py's analysis: zero up-crossings after the ramp and the arrival of the train)."""
+    import waves
+    wave, ramp, gauges, wall, damped = waves.case_info(case_path)
+    out = {}
+    heights = []
+    for name, x in sorted(gauges.items(), key=lambda kv: kv[1]):
+        path = os.path.join(run_dir, "gauges", name + ".csv")
+        if not os.path.exists(path):
+            continue
+        _, data = waves.read_csv(path)
+        t, eta = data[:, 0], data[:, 1] - data[0, 1]
+        arrive = wave.start + ramp + x / wave.cg + wave.T
+        back = math.inf if damped else wave.start + ramp + (2 * wall - x) / wave.cg
+        r = waves.analyse(t, eta, wave, x, (arrive, min(t[-1], back)))
+        if r is None:
+            continue
+        heights.append((x, r["H"]))
+        if abs(x - x_ref) < 1e-9:
+            out["H_error"] = r["H"] / wave.H - 1
+            out["phase_error_deg"] = r["phase_deg"]
+    if len(heights) >= 2:
+        out["height_decay"] = heights[-1][1] / heights[0][1]
+    return out
+
+
+def still_water_metrics(run_dir):
+    """Mean |p - rho0 g (H - z)| / (rho0 g H) over interior fluid particles of the last output step."""
+    info = so.run_info(run_dir)
+    c = info["constants"]
+    f = so.read_frame(so.frames(run_dir)[-1][1])
+    fluid = f["type"] == 0
+    z = f["position"][fluid, 2]
+    x = f["position"][fluid, 0]
+    H = z.max() + 0.5 * c["dp"]
+    band = 2 * c["h"]
+    g = 9.81
+    m = (z < H - band) & (z > band) & (x > x.min() + band) & (x < x.max() - band)
+    if not m.any():
+        return {}
+    p = f["pressure"][fluid][m]
+    return {"hydrostatic_error": float(np.mean(np.abs(p - c["rho0"] * g * (H - z[m]))) / (c["rho0"] * g * H))}
+
+
+def dam_break_metrics(run_dir, shift=0.2):
+    """Worst and RMS surge-front error |dZ| against Koshizuka & Oka (1996), T + shift (dambreak_front.py)."""
+    import dambreak_front as dbf
+    info = so.run_info(run_dir)
+    dp = info["constants"]["dp"]
+    ref = so.load_reference_csv(os.path.join(so.shared_dir(), "validation",
+                                             "dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv"))
+    T_ref, Z_ref = ref["T_t_sqrt_2g_over_a"], ref["Z_xfront_over_a"]
+    d = []
+    for t, path in so.frames(run_dir):
+        T = t * math.sqrt(2 * 9.81)
+        if T < T_ref[0] or T + shift > T_ref[-1]:
+            continue
+        fr = so.read_frame(path)
+        d.append(dbf.front_x(fr["position"], fr["type"], 1.5 * dp) - np.interp(T + shift, T_ref, Z_ref))
+    if not d:
+        return {}
+    d = np.array(d)
+    return {"front_error_max": float(np.max(np.abs(d))), "front_error_rms": float(np.sqrt(np.mean(d ** 2)))}
+
+
+def metrics(run_dir, case_path):
+    import xml.etree.ElementTree as ET
+    root = ET.parse(case_path).getroot()
+    if root.find("motions/piston") is not None:
+        return piston_metrics(run_dir, case_path)
+    name = (root.get("name") or "").lower()
+    if "dambreak" in name and root.get("dim") == "2":
+        return dam_break_metrics(run_dir)
+    if "stillwater" in name:
+        return still_water_metrics(run_dir)
+    return {}
+
+
+def collect(run_dir, case_path, form, dp, hdp):
+    info = so.run_info(run_dir)
+    row = {"run": os.path.basename(run_dir), "formulation": form, "dp": dp, "hdp": info["constants"]["hdp"],
+           "particles": info["counts"]["particles_initial"], "steps": info["timing"]["steps"],
+           "wall_s": info["timing"]["wall_s"], "particle_steps_per_s": info["timing"]["particle_steps_per_s"],
+           "backend": info["backend"], "machine": info.get("machine", ""), "status": info["status"]}
+    row.update(metrics(run_dir, case_path))
+    return row
+
+
+# ---- the batch ------------------------------------------------------------------------------------
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("--dp", type=float, nargs="+", required=True)
+    ap.add_argument("--hdp", type=float, nargs="+", default=[None])
+    ap.add_argument("--formulations", nargs="+", default=["base"])
+    ap.add_argument("--jobs", type=int, default=1)
+    ap.add_argument("--backend", choices=["cpu", "cuda"], default="cpu")
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--shoal", default=os.path.join(HERE, "..", "build", "shoal"))
+    ap.add_argument("-o", "--out", required=True)
+    args = ap.parse_args(argv)
+
+    presets = load_presets()
+    for f in args.formulations:
+        if f not in presets:
+            ap.error(f"unknown formulation '{f}' (presets: {', '.join(presets)})")
+        if "requires" in presets[f]:
+            ap.error(f"formulation '{f}' needs {presets[f]['requires']}, not implemented yet")
+    os.makedirs(args.out, exist_ok=True)
+    combos = [(f, dp, hdp) for f in args.formulations for dp in args.dp for hdp in args.hdp]
+    host = machine()
+
+    def command(form, dp, hdp, run_dir):
+        cmd = [args.shoal, "run", args.case, "-o", run_dir, "--quiet", "--backend", args.backend,
+               "--set", f"dp={dp}"]
+        if hdp is not None:
+            cmd += ["--set", f"hdp={hdp}"]
+        if args.threads:
+            cmd += ["--threads", str(args.threads)]
+        for k, v in presets[form]["set"].items():
+            cmd += ["--set", f"{k}={v}"]
+        for s in args.set:
+            cmd += ["--set", s]
+        return cmd
+
+    todo = [(c, os.path.join(args.out, run_name(*c))) for c in combos]
+    pending = [(c, d) for c, d in todo if not finished(d)]
+    print(f"{len(todo)} runs, {len(todo) - len(pending)} already finished, {len(pending)} to run")
+    start, done = time.time(), 0
+
+    def one(item):
+        (form, dp, hdp), run_dir = item
+        r = subprocess.run(command(form, dp, hdp, run_dir), capture_output=True, text=True)
+        if r.returncode == 0:
+            info = so.run_info(run_dir)
+            info["machine"] = host
+            with open(os.path.join(run_dir, "run.json"), "w") as f:
+                json.dump(info, f, indent=1)
+        return item, r
+
+    failed = []
+    with cf.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        for (combo, run_dir), r in pool.map(one, pending):
+            done += 1
+            el = time.time() - start
+            eta = el / done * (len(pending) - done)
+            status = "ok" if r.returncode == 0 else f"FAILED (exit {r.returncode})"
+            print(f"[{done}/{len(pending)}] {os.path.basename(run_dir)}: {status}; elapsed {el:.0f} s, ETA {eta:.0f} s",
+                  flush=True)
+            if r.returncode != 0:
+                failed.append((run_dir, r.stderr.strip().splitlines()[-1:] or [""]))
+    rows = [collect(d, args.case, *c) for c, d in todo if finished(d)]
+    keys = []
+    for r in rows:
+        keys += [k for k in r if k not in keys]
+    with open(os.path.join(args.out, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(args.out, "results.json"), "w") as f:
+        json.dump({"case": os.path.abspath(args.case), "machine": host, "runs": rows}, f, indent=1)
+    print(f"results: {os.path.join(args.out, 'results.csv')} ({len(rows)} runs)")
+    for d, msg in failed:
+        print(f"failed: {d}: {msg[0]}")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

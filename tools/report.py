@@ -1,0 +1,168 @@
+#!/usr/bin/env python3
+"""Accuracy against cost from convergence batches (tools/convergence.py output).
+
+usage: report.py DIR [DIR ...] [-o docs/accuracy-cost.md] [--metric NAME]
+Writes a markdown page with, per batch: the runs (particles, wall time, particle-steps/s, where they ran,
+errors), the fitted convergence order of the error against dp per formulation (least squares on log|e|
+against log dp), the cost of each refinement and of each formulation ("halving the error costs N x the
+time"), and PNG plots next to the page: error against dp and error against wall time, with the Pareto
+front (runs no other run beats in both error and time).
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+METRICS = ["H_error", "front_error_rms", "hydrostatic_error", "ke_error", "velocity_l2_error"]
+
+
+def load(dirs):
+    batches = []
+    for d in dirs:
+        with open(os.path.join(d, "results.json")) as f:
+            b = json.load(f)
+        b["dir"] = d
+        batches.append(b)
+    return batches
+
+
+def primary_metric(runs, wanted=None):
+    if wanted:
+        return wanted
+    for m in METRICS:
+        if any(m in r for r in runs):
+            return m
+    return None
+
+
+def fit_order(dps, errors):
+    """Slope p of log|e| = p log dp + c (None with fewer than two usable points)."""
+    pts = [(math.log(d), math.log(abs(e))) for d, e in zip(dps, errors) if e is not None and abs(e) > 0]
+    if len(pts) < 2:
+        return None
+    x, y = np.array(pts).T
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def pareto(runs, metric):
+    """Runs that no other run beats in both |error| and wall time."""
+    pts = [(abs(r[metric]), r["wall_s"], r["run"]) for r in runs if metric in r]
+    front = []
+    for e, w, name in pts:
+        if not any((e2 <= e and w2 <= w) and (e2 < e or w2 < w) for e2, w2, _ in pts):
+            front.append(name)
+    return set(front)
+
+
+def halving_cost(e1, w1, e2, w2):
+    """Time factor for halving the error, extrapolated from two runs: (w2/w1)^(log 2 / log(e1/e2))."""
+    if e1 is None or e2 is None or abs(e2) <= 0 or abs(e1) <= abs(e2) or w1 <= 0:
+        return None
+    return (w2 / w1) ** (math.log(2) / math.log(abs(e1) / abs(e2)))
+
+
+def section(b, metric, img_dir, page_dir, index):
+    runs = b["runs"]
+    lines = [f"## {os.path.basename(b['case'])} — batch `{b['dir']}`", "",
+             f"Machine: {b.get('machine', '?')}. Error metric: `{metric}` (signed where the metric is; the order and the "
+             "Pareto front use |error|).", ""]
+    front = pareto(runs, metric) if metric else set()
+    cols = ["run", "formulation", "dp", "hdp", "particles", "steps", "wall_s", "particle_steps_per_s", "backend"]
+    extra = [m for m in METRICS + ["phase_error_deg", "height_decay", "front_error_max"] if any(m in r for r in runs)]
+    lines.append("| " + " | ".join(cols + extra + ["Pareto"]) + " |")
+    lines.append("|" + "---|" * (len(cols) + len(extra) + 1))
+    for r in sorted(runs, key=lambda r: (r["formulation"], -r["dp"])):
+        vals = []
+        for c in cols + extra:
+            v = r.get(c, "")
+            vals.append(f"{v:.4g}" if isinstance(v, float) else str(v))
+        lines.append("| " + " | ".join(vals) + " | " + ("yes" if r["run"] in front else "") + " |")
+    lines.append("")
+    if metric:
+        forms = sorted({r["formulation"] for r in runs})
+        lines += ["| formulation | fitted order in dp | refinement | time factor | |error| factor | halving the error costs |",
+                  "|---|---|---|---|---|---|"]
+        for f in forms:
+            rs = sorted([r for r in runs if r["formulation"] == f and metric in r], key=lambda r: -r["dp"])
+            order = fit_order([r["dp"] for r in rs], [r[metric] for r in rs])
+            o = f"{order:.2f}" if order is not None else "-"
+            if len(rs) < 2:
+                lines.append(f"| {f} | {o} | - | - | - | - |")
+            for a, c in zip(rs[:-1], rs[1:]):
+                hc = halving_cost(a[metric], a["wall_s"], c[metric], c["wall_s"])
+                ef = abs(a[metric]) / abs(c[metric]) if c[metric] else float("inf")
+                lines.append(f"| {f} | {o} | dp {a['dp']:g} → {c['dp']:g} | {c['wall_s'] / a['wall_s']:.2f}× | "
+                             f"{ef:.2f}× | {('%.1f× the time' % hc) if hc else 'no gain'} |")
+        lines.append("")
+        base = {r["dp"]: r for r in runs if r["formulation"] == forms[0]}
+        others = [r for r in runs if r["formulation"] != forms[0] and r["dp"] in base]
+        if others:
+            lines += [f"Cost of each formulation against `{forms[0]}` at the same dp:", "",
+                      "| formulation | dp | time ratio | |error| ratio |", "|---|---|---|---|"]
+            for r in sorted(others, key=lambda r: (r["formulation"], -r["dp"])):
+                b0 = base[r["dp"]]
+                er = abs(r[metric]) / abs(b0[metric]) if metric in r and metric in b0 and b0[metric] else float("nan")
+                lines.append(f"| {r['formulation']} | {r['dp']:g} | {r['wall_s'] / b0['wall_s']:.2f} | {er:.2f} |")
+            lines.append("")
+        png = plot(runs, metric, front, img_dir, index)
+        if png:
+            lines += [f"![error against dp and wall time]({os.path.relpath(png, page_dir)})", ""]
+    return lines
+
+
+def plot(runs, metric, front, img_dir, index):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    os.makedirs(img_dir, exist_ok=True)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    for f in sorted({r["formulation"] for r in runs}):
+        rs = sorted([r for r in runs if r["formulation"] == f and metric in r], key=lambda r: r["dp"])
+        if not rs:
+            continue
+        a1.loglog([r["dp"] for r in rs], [abs(r[metric]) for r in rs], "o-", label=f)
+        a2.loglog([r["wall_s"] for r in rs], [abs(r[metric]) for r in rs], "o-", label=f)
+    fr = sorted([r for r in runs if r["run"] in front], key=lambda r: r["wall_s"])
+    if fr:
+        a2.loglog([r["wall_s"] for r in fr], [abs(r[metric]) for r in fr], "k--", lw=1, label="Pareto front")
+    a1.set_xlabel("dp (m)")
+    a2.set_xlabel("wall time (s)")
+    for a in (a1, a2):
+        a.set_ylabel(f"|{metric}|")
+        a.grid(alpha=0.3, which="both")
+        a.legend(fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(img_dir, f"accuracy_cost_{index}.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("-o", "--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs",
+                                                       "accuracy-cost.md"))
+    ap.add_argument("--metric", default=None)
+    args = ap.parse_args(argv)
+    page_dir = os.path.dirname(os.path.abspath(args.out))
+    img_dir = os.path.join(page_dir, "img")
+    lines = ["# Accuracy against cost", "",
+             "Generated by `tools/report.py` from `tools/convergence.py` batches; times are wall seconds of whole "
+             "runs on the machine named in each section, so compare within a section.", ""]
+    for i, b in enumerate(load(args.dirs)):
+        lines += section(b, primary_metric(b["runs"], args.metric), img_dir, page_dir, i)
+    with open(args.out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("report:", args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,100 @@
+"""pytest for tools/convergence.py and tools/report.py: metrics against hand-computed values on synthetic
+run directories, and an end-to-end two-run batch of a tiny case (needs the shoal binary: $SHOAL_BINARY or
+build/shoal)."""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOOLS = os.path.dirname(HERE)
+ROOT = os.path.dirname(TOOLS)
+sys.path.insert(0, TOOLS)
+import convergence  # noqa: E402
+import report  # noqa: E402
+from wave_theory import RegularWave  # noqa: E402
+
+
+def test_fitted_order_of_a_power_law():
+    dps = [0.04, 0.02, 0.01]
+    assert report.fit_order(dps, [2 * d ** 1.5 for d in dps]) == pytest.approx(1.5, abs=1e-9)
+    assert report.fit_order([0.02], [0.1]) is None
+
+
+def test_halving_cost_and_pareto():
+    # error halves, time x8: halving the error costs exactly 8x
+    assert report.halving_cost(0.1, 10, 0.05, 80) == pytest.approx(8.0)
+    # error quartered for x8: halving costs sqrt(8)
+    assert report.halving_cost(0.1, 10, 0.025, 80) == pytest.approx(math.sqrt(8))
+    assert report.halving_cost(0.05, 10, 0.1, 80) is None  # no gain
+    runs = [{"run": "a", "H_error": 0.1, "wall_s": 10}, {"run": "b", "H_error": -0.05, "wall_s": 80},
+            {"run": "c", "H_error": 0.2, "wall_s": 90}]
+    assert report.pareto(runs, "H_error") == {"a", "b"}
+
+
+def write_run(d, case, gauges, dp=0.03, wall=100.0):
+    os.makedirs(os.path.join(d, "gauges"), exist_ok=True)
+    info = {"status": "finished", "case": case, "backend": "cpu (test)",
+            "constants": {"dp": dp, "h": 1.7 * dp, "hdp": 1.7, "rho0": 1000},
+            "counts": {"particles_initial": 1000}, "timing": {"steps": 10, "wall_s": wall, "particle_steps_per_s": 100}}
+    with open(os.path.join(d, "run.json"), "w") as f:
+        json.dump(info, f)
+    for name, (t, eta) in gauges.items():
+        with open(os.path.join(d, "gauges", name + ".csv"), "w") as f:
+            f.write("time_s,eta_m\n")
+            for a, b in zip(t, eta):
+                f.write(f"{a},{b}\n")
+
+
+def test_piston_metrics_on_synthetic_gauges(tmp_path):
+    case = os.path.join(ROOT, "cases", "PistonWaves.xml")
+    wave = RegularWave(0.15, 2.0, 0.66)
+    t = np.arange(0, 30, 0.02)
+    # Linear waves of known height at each gauge, at theory's phase; 0.6 m still-water level offset.
+    heights = {"eta_x2": 0.15, "eta_x5": 0.145, "eta_x6": 0.14, "eta_x6.5": 0.135, "eta_x7": 0.133, "eta_x10": 0.12}
+    xs = {"eta_x2": 2, "eta_x5": 5, "eta_x6": 6, "eta_x6.5": 6.5, "eta_x7": 7, "eta_x10": 10}
+    gauges = {n: (t, 0.66 + 0.5 * H * np.cos(wave.k * xs[n] - wave.omega * t)) for n, H in heights.items()}
+    for n in gauges:
+        gauges[n][1][0] = 0.66  # the gauge is zeroed on its first (still-water) sample
+    write_run(str(tmp_path), case, gauges)
+    m = convergence.piston_metrics(str(tmp_path), case)
+    assert m["H_error"] == pytest.approx(0.135 / 0.15 - 1, abs=2e-3)
+    assert abs(m["phase_error_deg"]) < 2.0
+    assert m["height_decay"] == pytest.approx(0.12 / 0.15, abs=2e-3)
+
+
+def test_refuses_presets_that_need_missing_terms(tmp_path):
+    with pytest.raises(SystemExit):
+        convergence.main([os.path.join(ROOT, "cases", "StillWater2D.xml"), "--dp", "0.05", "--formulations",
+                          "adv-ale", "-o", str(tmp_path)])
+
+
+def shoal_binary():
+    b = os.environ.get("SHOAL_BINARY", os.path.join(ROOT, "build", "shoal"))
+    return b if os.path.exists(b) else None
+
+
+@pytest.mark.skipif(shoal_binary() is None, reason="no shoal binary (build first or set SHOAL_BINARY)")
+def test_two_point_batch_resumes_and_reports(tmp_path):
+    case = os.path.join(ROOT, "cases", "StillWater2D.xml")
+    out = str(tmp_path / "batch")
+    args = [case, "--dp", "0.05", "0.04", "--formulations", "base", "--set", "TimeMax=0.05", "--set", "TimeOut=0.025",
+            "--threads", "1", "--shoal", shoal_binary(), "-o", out]
+    assert convergence.main(args) == 0
+    with open(os.path.join(out, "results.json")) as f:
+        runs = json.load(f)["runs"]
+    assert len(runs) == 2 and all(math.isfinite(r["hydrostatic_error"]) for r in runs)
+    assert all(r["status"] == "finished" and r["particles"] > 0 for r in runs)
+    # A second call finds both finished and runs nothing.
+    mtimes = [os.path.getmtime(os.path.join(out, r["run"], "run.json")) for r in runs]
+    assert convergence.main(args) == 0
+    assert mtimes == [os.path.getmtime(os.path.join(out, r["run"], "run.json")) for r in runs]
+    page = str(tmp_path / "accuracy-cost.md")
+    assert report.main([out, "-o", page]) == 0
+    text = open(page).read()
+    assert "fitted order in dp" in text and "base_dp0.04" in text
+    assert os.path.exists(str(tmp_path / "img" / "accuracy_cost_0.png"))
