@@ -112,8 +112,9 @@ TEST(CudaCellList, SameOrderAndCellsAsTheCpuList) {
 
 // 100 steps of the 2D dam break (shipped case, dp 0.02, Verlet) on both backends. Tolerances, per field,
 // against the scales of the flow (dp = 0.02 m, sqrt(g a) = 3.1 m/s, rho0 = 1000 kg/m^3): 1e-4 dp in
-// position, 1e-4 m/s in velocity, 1e-3 kg/m^3 in density — a few hundred float ulps after 100 steps, far
-// below any physical effect and far above round-off only if a term differed.
+// position, 1e-4 m/s in velocity, 5e-3 kg/m^3 (5e-6 rho0, ~80 float ulps of 1000) in density — round-off
+// after 100 steps, far below any physical effect; a term that differed would miss them by orders of
+// magnitude. Measured on an H100: 7.4e-8 m, 2.9e-5 m/s, 9.2e-4 kg/m^3.
 TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
   SKIP_WITHOUT_GPU();
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
@@ -124,7 +125,7 @@ TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
               d.pos, d.vel, d.rho);
   EXPECT_LT(d.pos, 1e-4 * 0.02);
   EXPECT_LT(d.vel, 1e-4);
-  EXPECT_LT(d.rho, 1e-3);
+  EXPECT_LT(d.rho, 5e-3);
 }
 
 // The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity, the cubic spline
@@ -135,6 +136,7 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
   const std::vector<std::pair<std::string, std::string>> common = {
       {"dp", "0.02"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "full"}, {"DensityDT", "fourtakas"}};
+  int variant = 0;
   for (const auto& extra : std::vector<std::vector<std::pair<std::string, std::string>>>{
            {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}}}) {
     auto set = common;
@@ -143,11 +145,12 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
     cpu_set.push_back({"backend", "cpu"});
     gpu_set.push_back({"backend", "cuda"});
     const Differences d = max_differences(run_steps(file, cpu_set, 100), run_steps(file, gpu_set, 100));
-    std::printf("variant %zu: max |CPU - GPU|: position %.3g m, velocity %.3g m/s, density %.3g kg/m^3\n",
-                extra.size(), d.pos, d.vel, d.rho);
+    std::printf("variant %d: max |CPU - GPU|: position %.3g m, velocity %.3g m/s, density %.3g kg/m^3\n",
+                variant, d.pos, d.vel, d.rho);
     EXPECT_LT(d.pos, 1e-4 * 0.02);
     EXPECT_LT(d.vel, 1e-4);
-    EXPECT_LT(d.rho, 1e-3);
+    EXPECT_LT(d.rho, 5e-3);
+    ++variant;
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -149,7 +150,10 @@ void check_stable(const HardCase& hc, const Formulation& form) {
   const fs::path dir = fs::temp_directory_path() /
                        ("shoal_stability_" + hc.name + "_" + form.name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  Simulation sim(load_case_from_string(hc.xml, hc.name + ".xml", form.set));
+  Overrides set = form.set;
+  // SHOAL_TEST_BACKEND=cuda runs the same matrix on the GPU (docs/stability.md's GPU column).
+  if (const char* backend = std::getenv("SHOAL_TEST_BACKEND")) set.push_back({"backend", backend});
+  Simulation sim(load_case_from_string(hc.xml, hc.name + ".xml", set));
   RunOptions opt;
   opt.out_dir = dir.string();
   opt.quiet = true;
