@@ -6,6 +6,7 @@
 
 #include "neighbours/cell_list.hpp"
 #include "output/atomic_file.hpp"
+#include "shoal/physics/continuity.hpp"
 #include "shoal/physics/kernels.hpp"
 
 namespace shoal {
@@ -72,8 +73,8 @@ void divergence(const Kernel& w, const SimulationSetup& s, const Particles& p, D
         if (r2 > support2 || r2 < 1e-18) continue;
         const std::uint32_t ib = original[b];
         const double mass = p.type[ib] == kFluid ? c.mass_fluid : c.mass_bound;
-        const double f = w.grad_factor(real(std::sqrt(r2)));
-        div -= mass / p.rho[ib] * dot(Vec3d(p.vel[ia] - p.vel[ib]), r) * f;
+        const Vec3f grad_w = Vec3f(r) * w.grad_factor(real(std::sqrt(r2)));
+        div -= continuity::pair(real(mass / p.rho[ib]), p.vel[ia] - p.vel[ib], grad_w);
       }
     });
     if (!std::isfinite(div)) continue;
@@ -108,7 +109,7 @@ Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& set
     d.mach_max = std::max(d.mach_max, norm(ud) / c.c0);
     if (behind_wall(spec.geometry, x, c.dp, c.dim)) {
       ++d.penetrations;
-      if (d.worst_penetration_id < 0) d.worst_penetration_id = long(p.id[i]);
+      if (d.first_penetration_id < 0) d.first_penetration_id = long(p.id[i]);
     }
   }
   if (d.fluid == 0) d.rho_ratio_min = 0;
@@ -151,6 +152,10 @@ const Diagnostics& DiagnosticsRecorder::record(double time, long step, const Par
   s.mach_max = std::max(s.mach_max, d.mach_max);
   s.div_u_max = std::max(s.div_u_max, d.div_u_max);
   s.penetrations_max = std::max(s.penetrations_max, d.penetrations);
+  if (s.first_penetration_id < 0 && d.first_penetration_id >= 0) {
+    s.first_penetration_id = d.first_penetration_id;
+    s.first_penetration_time = time;
+  }
   s.non_finite_max = std::max(s.non_finite_max, d.non_finite);
   s.kinetic_energy_max = std::max(s.kinetic_energy_max, d.kinetic_energy);
   s.kinetic_energy_last = d.kinetic_energy;

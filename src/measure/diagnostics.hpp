@@ -35,7 +35,7 @@ struct Diagnostics {
   double div_u_max = 0, div_u_rms = 0;
   std::size_t excluded_density = 0, excluded_position = 0;
   std::size_t penetrations = 0, non_finite = 0;
-  long worst_penetration_id = -1;  // a particle behind a wall, for the message
+  long first_penetration_id = -1;  // the first particle found behind a wall in this step, for messages
 };
 
 Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p);
@@ -45,6 +45,8 @@ struct DiagnosticsSummary {
   std::size_t rows = 0;
   double rho_ratio_min = 1e300, rho_ratio_max = 0, mach_max = 0, div_u_max = 0;
   std::size_t penetrations_max = 0, non_finite_max = 0;
+  long first_penetration_id = -1;  // the first particle found behind a wall, and when
+  double first_penetration_time = 0;
   double mass_first = 0, mass_last = 0;
   double kinetic_energy_max = 0, kinetic_energy_last = 0;
 };

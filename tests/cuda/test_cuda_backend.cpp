@@ -112,9 +112,10 @@ TEST(CudaCellList, SameOrderAndCellsAsTheCpuList) {
 
 // 100 steps of the 2D dam break (shipped case, dp 0.02, Verlet) on both backends. Tolerances, per field,
 // against the scales of the flow (dp = 0.02 m, sqrt(g a) = 3.1 m/s, rho0 = 1000 kg/m^3): 1e-4 dp in
-// position, 1e-4 m/s in velocity, 5e-3 kg/m^3 (5e-6 rho0, ~80 float ulps of 1000) in density — round-off
+// position, 1e-4 m/s in velocity, 1e-3 kg/m^3 (1e-6 rho0, ~16 float ulps of 1000) in density — round-off
 // after 100 steps, far below any physical effect; a term that differed would miss them by orders of
-// magnitude. Measured on an H100: 7.4e-8 m, 2.9e-5 m/s, 9.2e-4 kg/m^3.
+// magnitude. Measured on an H100: 7.4e-8 m, 2.9e-5 m/s, 9.2e-4 kg/m^3 (the runs are deterministic: no
+// atomics in the sums, the same order on every sm_90 card).
 TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
   SKIP_WITHOUT_GPU();
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
@@ -125,7 +126,7 @@ TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
               d.pos, d.vel, d.rho);
   EXPECT_LT(d.pos, 1e-4 * 0.02);
   EXPECT_LT(d.vel, 1e-4);
-  EXPECT_LT(d.rho, 5e-3);
+  EXPECT_LT(d.rho, 1e-3);
 }
 
 // The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity, the cubic spline
@@ -149,7 +150,7 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
                 variant, d.pos, d.vel, d.rho);
     EXPECT_LT(d.pos, 1e-4 * 0.02);
     EXPECT_LT(d.vel, 1e-4);
-    EXPECT_LT(d.rho, 5e-3);
+    EXPECT_LT(d.rho, 1e-3);
     ++variant;
   }
 }
@@ -160,8 +161,6 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
 // what float positions (ulp(20 m) = 2e-6 m = 1e-4 dp) could never meet.
 TEST(CudaBackend, TwentyMetresFromTheOriginLosesNoPrecision) {
   SKIP_WITHOUT_GPU();
-  const fs::path dir = fs::temp_directory_path() / ("shoal_cuda_far_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
   const CaseSpec near = load_case(file, {{"dp", "0.02"}, {"backend", "cuda"}});
   // Same case with every x coordinate of the geometry shifted by 20 m.
@@ -182,7 +181,6 @@ TEST(CudaBackend, TwentyMetresFromTheOriginLosesNoPrecision) {
   const Differences d = max_differences(run(near), run(far), shift);
   std::printf("dam break at x + 20 m, 100 steps, max difference of relative motion: %.3g m\n", d.pos);
   EXPECT_LT(d.pos, 1e-6 * 0.02);
-  fs::remove_all(dir);
 }
 
 using testing::read_csv;

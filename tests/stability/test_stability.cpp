@@ -40,6 +40,7 @@ struct HardCase {
   std::string xml;
   std::size_t allowed_position_exclusions = 0;
   bool still_water = false;
+  std::size_t advanced_shifting_exclusions = 0;  // a larger bound for advanced shifting only (see the case)
 };
 
 std::string param(const std::string& k, const std::string& v) {
@@ -53,16 +54,16 @@ std::string head(const std::string& name, int dim, const std::string& params) {
 
 // 2D dam break (the shipped case, coarse) through the wall impact (t = 0.5 s) and the plunging jet that
 // falls back on the water (t ~ 1.2-1.6 s). The domain reaches 6 m, twice the tank height: standard and
-// Skillen shifting keep every particle below it; advanced shifting throws about 1 % of the particles of
-// this coarse run (11 of 1,250) out of the top at t ~ 1.42 s — bounded at 15 here and an open question
-// for issue 4 (docs/stability.md).
+// Skillen shifting must keep every particle below it; advanced shifting throws about 1 % of the particles
+// of this coarse run (11 of 1,250) out of the top at t ~ 1.42 s — bounded at 15 for it alone, an open
+// defect of issue 4 (docs/stability.md).
 [[maybe_unused]] HardCase dam_break_plunge() {
   return {"DamBreak2DPlunge",
           head("DamBreak2DPlunge", 2, param("dp", "0.04") + param("hdp", "1.5") + param("coefsound", "20") +
                                           param("TimeMax", "1.6") + param("TimeOut", "0.1")) +
               "<geometry><domain min=\"-0.2 -0.2\" max=\"4.2 6\"/><tank min=\"0 0\" max=\"4 3\" layers=\"3\"/>"
               "<fluid min=\"0 0\" max=\"1 2\"/></geometry></case>",
-          15, false};
+          0, false, 15};
 }
 
 // A 0.2 m square drop released 0.4 m above a 0.3 m pool (impact at 2.8 m/s).
@@ -165,14 +166,18 @@ void check_stable(const HardCase& hc, const Formulation& form) {
               d.penetrations_max, s.excluded_density, s.excluded_position);
   ASSERT_EQ(s.status, "finished") << s.message << " (the last good state is in " << dir << ")";
   EXPECT_EQ(s.excluded_density, 0u) << "particles left rho in [RhopOutMin, RhopOutMax]: see " << dir / "excluded.csv";
-  EXPECT_LE(s.excluded_position, hc.allowed_position_exclusions) << "see " << dir / "excluded.csv";
+  const std::size_t allowed =
+      form.name == "advanced" ? std::max(hc.allowed_position_exclusions, hc.advanced_shifting_exclusions)
+                              : hc.allowed_position_exclusions;
+  EXPECT_LE(s.excluded_position, allowed) << "see " << dir / "excluded.csv";
   EXPECT_EQ(d.non_finite_max, 0u);
   EXPECT_EQ(s.fluid_final + s.excluded_density + s.excluded_position, s.fluid_initial);
   EXPECT_DOUBLE_EQ(d.mass_last, double(s.fluid_final) * sim.setup().constants.mass_fluid);
   if (s.excluded_density + s.excluded_position == 0) {
     EXPECT_DOUBLE_EQ(d.mass_last, d.mass_first);
   }
-  EXPECT_EQ(d.penetrations_max, 0u) << "fluid behind a wall: see " << dir / "diagnostics.csv";
+  EXPECT_EQ(d.penetrations_max, 0u) << "fluid behind a wall, first seen: particle " << d.first_penetration_id
+                                     << " at t = " << d.first_penetration_time << " s; see " << dir / "diagnostics.csv";
   if (hc.still_water) {
     // Kinetic-energy envelope: the largest value in the last quarter of the run against the largest in the
     // second after settling (t in [1, 2] s).

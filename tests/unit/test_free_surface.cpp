@@ -53,7 +53,8 @@ Block make_block(int dim, int nx, int ny, int nz, int walls, bool side_walls, do
   b.p.mass_fluid = b.p.mass_bound = real(1000 * std::pow(dp, dim));
   b.p.two_d = dim == 2;
   b.p.thresholds = SurfaceThresholds::for_dim(dim);
-  detect_free_surface(WendlandC2(h, dim), b.p, b.a.cells, b.a.in(), b.state);
+  SurfaceScratch scratch;
+  detect_free_surface(WendlandC2(h, dim), b.p, b.a.cells, b.a.in(), b.state, scratch);
   return b;
 }
 
@@ -143,7 +144,8 @@ TEST(FreeSurface, DropNormalsAreRadialWithinFiveDegrees) {
   p.mass_fluid = p.mass_bound = real(1000 * dp * dp);
   p.thresholds = SurfaceThresholds::for_dim(2);
   std::vector<SurfaceState> state;
-  detect_free_surface(WendlandC2(h, 2), p, a.cells, a.in(), state);
+  SurfaceScratch scratch;
+  detect_free_surface(WendlandC2(h, 2), p, a.cells, a.in(), state, scratch);
   int surface = 0;
   double worst = 0;
   for (std::size_t i = 0; i < a.pos.size(); ++i) {

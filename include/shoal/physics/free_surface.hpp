@@ -26,6 +26,7 @@
 
 #include "shoal/core/mat3.hpp"
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/shifting.hpp"
 
 namespace shoal {
 
@@ -49,7 +50,7 @@ struct SurfaceSums {
 
 // x_ab = x_a - x_b, grad_w = grad_a W_ab.
 SHOAL_HD inline void add_surface_pair(SurfaceSums& s, real volume_b, const Vec3f& x_ab, const Vec3f& grad_w) {
-  s.div_r -= volume_b * dot(x_ab, grad_w);
+  s.div_r += position_divergence_pair(volume_b, dot(x_ab, grad_w));
   s.grad_c += grad_w * volume_b;
   s.l.add_outer(grad_w, -x_ab, volume_b);
 }

@@ -16,6 +16,10 @@
 
 namespace shoal {
 
+// One pair's part of (div r)_a = -sum_b V_b x_ab . grad_a W_ab (also the free-surface criterion of
+// advanced shifting, free_surface.hpp).
+SHOAL_HD inline real position_divergence_pair(real volume_b, real r_dot_gradw) { return -volume_b * r_dot_gradw; }
+
 struct ShiftAccum {
   Vec3f grad_c;
   real div_r = 0;
@@ -36,7 +40,7 @@ struct StandardShifting {
   // r_dot_gradw = x_ab . grad_a W_ab; wall_b / fixed_b describe the neighbour.
   SHOAL_HD void pair(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
                      bool fixed_b) const {
-    acc.div_r -= volume_b * r_dot_gradw;
+    acc.div_r += position_divergence_pair(volume_b, r_dot_gradw);
     if (wall_b) {
       if (mode == 1 || (mode == 2 && fixed_b)) { acc.cancel = true; return; }
     }

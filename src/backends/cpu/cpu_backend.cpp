@@ -7,6 +7,7 @@
 #endif
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <stdexcept>
 
@@ -67,8 +68,9 @@ class CpuBackend final : public Backend {
     if (advanced_) {
       adv_law_ = make_advanced_shift_law(s);
       surface_params_ = make_surface_params(s);
-      wendland_ = WendlandC2(s.constants.h, s.constants.dim);
-      cubic_ = CubicSpline(s.constants.h, s.constants.dim);
+      // The kernel of the pass is the run's, chosen here once.
+      if (s.formulation.kernel == KernelKind::Wendland) surface_pass_ = surface_pass(WendlandC2(s.constants.h, s.constants.dim));
+      else surface_pass_ = surface_pass(CubicSpline(s.constants.h, s.constants.dim));
     }
     limits_ = make_limits(s, domain_min, domain_max);
   }
@@ -236,13 +238,19 @@ class CpuBackend final : public Backend {
 
   stage::Params params(double dt) const { return make_stage_params(setup_, dt); }
 
+  template <class Kernel>
+  std::function<void(const InteractionInput&)> surface_pass(const Kernel& w) {
+    return [this, w](const InteractionInput& in) {
+      detect_free_surface(w, surface_params_, cells_, in, surface_, surface_scratch_);
+    };
+  }
+
   // Advanced shifting: the free-surface pass on the state at t^n (sorted, with 1/rho from the last
   // interaction) and the displacement the corrector will add.
   void advanced_shift_pass() {
     const InteractionInput in{std::uint32_t(size()), pos_.data(), vel_.data(), rho_.data(), press_.data(),
                               inv_rho_.data(), type_.data()};
-    if (setup_.formulation.kernel == KernelKind::Wendland) detect_free_surface(wendland_, surface_params_, cells_, in, surface_);
-    else detect_free_surface(cubic_, surface_params_, cells_, in, surface_);
+    surface_pass_(in);
     adv_shift_.resize(size());
     const long n = long(size());
 #pragma omp parallel for schedule(static)
@@ -307,8 +315,8 @@ class CpuBackend final : public Backend {
   bool advanced_ = false;  // advanced shifting: the arrays below exist only then
   AdvancedShiftLaw adv_law_;
   SurfaceParams surface_params_;
-  WendlandC2 wendland_;
-  CubicSpline cubic_;
+  std::function<void(const InteractionInput&)> surface_pass_;
+  SurfaceScratch surface_scratch_;
   std::vector<SurfaceState> surface_, scratch_surface_;
   std::vector<Vec3f> adv_shift_;
 };

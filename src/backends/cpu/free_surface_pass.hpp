@@ -8,13 +8,21 @@
 
 namespace shoal {
 
+// The intermediate results of the pass, kept by the caller so that no step allocates.
+struct SurfaceScratch {
+  std::vector<SurfaceState> classified;
+  std::vector<std::uint8_t> type;
+};
+
 template <class Kernel>
 void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const InteractionInput& in,
-                         std::vector<SurfaceState>& state) {
+                         std::vector<SurfaceState>& state, SurfaceScratch& scratch) {
   const long n = long(in.n);
   const NeighbourCells nc{cells.geometry(), cells.span(), cells.cell_begin().data()};
-  std::vector<SurfaceState> classified(in.n);
-  std::vector<std::uint8_t> type(in.n);
+  std::vector<SurfaceState>& classified = scratch.classified;
+  std::vector<std::uint8_t>& type = scratch.type;
+  classified.resize(in.n);
+  type.resize(in.n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long a = 0; a < n; ++a) classified[a] = surface_classify(w, p, nc, in, std::uint32_t(a));
 #pragma omp parallel for schedule(dynamic, 256)

@@ -338,9 +338,12 @@ class CudaBackend final : public Backend {
 
   // Reorders every per-particle array that carries state with order_ (which may also drop particles).
   void permute_state(bool excluding) {
-    permute(pos_, scratch_d3_, order_);
-    permute(vel_, scratch_f3_, order_);
-    permute(rho_, scratch_f_, order_);
+    const auto kinematics = [&](DeviceArray<Vec3d>& pos, DeviceArray<Vec3f>& vel, DeviceArray<real>& rho) {
+      permute(pos, scratch_d3_, order_);
+      permute(vel, scratch_f3_, order_);
+      permute(rho, scratch_f_, order_);
+    };
+    kinematics(pos_, vel_, rho_);
     permute(type_, scratch_u8_, order_);
     permute(id_, scratch_u32_, order_);
     if (has_bodies_) {
@@ -348,13 +351,9 @@ class CudaBackend final : public Backend {
       permute(origin_, scratch_d3_, order_);
     }
     if (setup_.formulation.step == StepAlgorithm::Verlet) {
-      permute(pos_prev_, scratch_d3_, order_);
-      permute(vel_prev_, scratch_f3_, order_);
-      permute(rho_prev_, scratch_f_, order_);
+      kinematics(pos_prev_, vel_prev_, rho_prev_);
     } else if (predicted_ && !excluding) {
-      permute(pos0_, scratch_d3_, order_);
-      permute(vel0_, scratch_f3_, order_);
-      permute(rho0_, scratch_f_, order_);
+      kinematics(pos0_, vel0_, rho0_);
       if (advanced_) {
         permute(adv_shift_, scratch_f3_, order_);
         permute(surface_, scratch_surface_, order_);
