@@ -50,7 +50,7 @@ double mean_neighbours(const Particles& p, double h) {
   const std::size_t stride = std::max<std::size_t>(1, p.size() / 20000);
   double pairs = 0, samples = 0;
   for (std::size_t a = 0; a < sorted.size(); a += stride) {
-    cl.for_each_neighbour_range(sorted[a], [&](std::uint32_t f, std::uint32_t l) {
+    cl.for_each_neighbour_range(sorted[a], [&](std::uint32_t f, std::uint32_t l, const Vec3d&) {
       for (std::uint32_t b = f; b < l; ++b) {
         const double r2 = norm2(sorted[a] - sorted[b]);
         pairs += r2 > 1e-18 && r2 <= 4 * h * h;

@@ -46,7 +46,7 @@ double pairs_per_particle(const Particles& p, double h, int dim) {
   cl.build(sorted, order);
   double pairs = 0;
   for (const auto& x : sorted)
-    cl.for_each_neighbour_range(x, [&](std::uint32_t f, std::uint32_t l) {
+    cl.for_each_neighbour_range(x, [&](std::uint32_t f, std::uint32_t l, const Vec3d&) {
       for (std::uint32_t b = f; b < l; ++b) {
         const double r2 = norm2(x - sorted[b]);
         pairs += r2 > 1e-18 && r2 <= 4 * h * h;

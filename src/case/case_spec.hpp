@@ -55,13 +55,19 @@ struct SlopeSpec {
   SourceRef src;
 };
 
-// A box filled with fluid, moving at `velocity` at t = 0 (a jet, a drop); at rest by default.
+// A box filled with fluid, moving at `velocity` at t = 0 (a jet, a drop); at rest by default. The
+// Taylor-Green field instead gives the box the 2D vortex of period (box length along x and z) and speed
+// `amplitude`: u = -U cos(kx) sin(kz), w = U sin(kx) cos(kz), with the pressure -(rho0 U^2/4)(cos 2kx + cos 2kz).
 struct FluidSpec : BoxSpec {
+  enum class Field { Uniform, TaylorGreen };
+  Field field = Field::Uniform;
   Vec3d velocity;
+  double amplitude = 0;
 };
 
 struct GeometrySpec {
-  BoxSpec domain;                  // particles leaving it are excluded
+  BoxSpec domain;                  // particles leaving it are excluded (on a periodic axis they re-enter)
+  bool periodic[3] = {false, false, false};  // x, y, z
   std::vector<FluidSpec> fluid;    // filled with fluid on the lattice
   std::vector<TankSpec> tanks;     // walls
   std::vector<SolidSpec> solids;   // solid boxes filled with boundary particles

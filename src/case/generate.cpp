@@ -9,6 +9,19 @@
 
 namespace shoal {
 
+// The Taylor-Green vortex at t = 0 over the fluid box f (its period along x and z, speed f.amplitude):
+// velocity, and the density whose Tait pressure is the exact p = -(rho0 U^2/4)(cos 2kx + cos 2kz).
+TaylorGreenState taylor_green_state(const FluidSpec& f, const Constants& c, const Vec3d& p) {
+  const double two_pi = 2 * std::acos(-1.0);
+  const double kx = two_pi / (f.max.x - f.min.x), kz = two_pi / (f.max.z - f.min.z);
+  const double x = p.x - f.min.x, z = p.z - f.min.z, u = f.amplitude;
+  TaylorGreenState s;
+  s.velocity = Vec3d(-u * std::cos(kx * x) * std::sin(kz * z), 0, u * std::sin(kx * x) * std::cos(kz * z));
+  s.pressure = -0.25 * c.rho0 * u * u * (std::cos(2 * kx * x) + std::cos(2 * kz * z));
+  s.rho = c.rho0 * std::pow(1.0 + s.pressure / c.b, 1.0 / c.gamma);
+  return s;
+}
+
 namespace {
 
 struct Lattice {
@@ -145,6 +158,11 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
       if (below_slope(p)) return;
       for (const auto& s : shells) if (s.contains(p, dim)) return;
       if (!inside(p, geo.domain, dim)) return;
+      if (f.field == FluidSpec::Field::TaylorGreen) {
+        const TaylorGreenState s = taylor_green_state(f, c, p);
+        parts.push(p, Vec3f(s.velocity), real(s.rho), kFluid, std::uint32_t(parts.size()));
+        return;
+      }
       parts.push(p, Vec3f(f.velocity), real(density_at(p, f.max.z)), kFluid, std::uint32_t(parts.size()));
     });
     if (parts.size() == before)

@@ -13,6 +13,13 @@ long lattice_count(double length, double dp);
 
 Particles generate_particles(const CaseSpec& spec, const Constants& constants);
 
+struct TaylorGreenState {
+  Vec3d velocity;
+  double pressure = 0, rho = 0;
+};
+// The Taylor-Green field of a fluid box (FluidSpec::Field::TaylorGreen) at t = 0 at point p.
+TaylorGreenState taylor_green_state(const FluidSpec& f, const Constants& c, const Vec3d& p);
+
 }  // namespace shoal
 
 namespace shoal {

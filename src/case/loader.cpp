@@ -271,15 +271,37 @@ struct Reader {
     const XMLElement* domain = e->FirstChildElement("domain");
     if (!domain) fail(e, "missing <domain min=\"...\" max=\"...\"/>", "the box particles may not leave");
     if (domain->NextSiblingElement("domain")) fail(domain->NextSiblingElement("domain"), "only one <domain> allowed");
-    check_attributes(domain, {"min", "max"});
+    check_attributes(domain, {"min", "max", "periodic", "comment"});
     g.domain = box(domain);
+    if (const char* axes = domain->Attribute("periodic")) {
+      std::istringstream in(axes);
+      std::string a;
+      while (in >> a) {
+        const int axis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+        if (axis < 0) fail(domain, "attribute 'periodic': '" + a + "' is not an axis", "a list of x, y, z: periodic=\"x z\"");
+        if (axis == 1 && dim == 2) fail(domain, "attribute 'periodic': a 2D case (x-z plane) cannot be periodic along y");
+        if (g.periodic[axis]) fail(domain, "attribute 'periodic': axis " + a + " is given twice");
+        g.periodic[axis] = true;
+      }
+    }
     for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string n = c->Name();
       if (n == "fluid") {
-        check_attributes(c, {"min", "max", "velocity", "comment"});
+        check_attributes(c, {"min", "max", "velocity", "field", "amplitude", "comment"});
         FluidSpec f;
         static_cast<BoxSpec&>(f) = box(c);
         if (c->Attribute("velocity")) f.velocity = point(c, "velocity");
+        const std::string field = c->Attribute("field") ? c->Attribute("field") : "uniform";
+        if (field == "taylorgreen") {
+          if (dim != 2) fail(c, "attribute 'field': the Taylor-Green field is 2D (x-z plane)");
+          if (c->Attribute("velocity")) fail(c, "give either 'velocity' or field=\"taylorgreen\", not both");
+          f.field = FluidSpec::Field::TaylorGreen;
+          f.amplitude = number(c, "amplitude", 0, 0, 1e4, true);
+        } else if (field != "uniform") {
+          fail(c, "attribute 'field': '" + field + "' is not a field", "'uniform' (default) or 'taylorgreen'");
+        } else if (c->Attribute("amplitude")) {
+          fail(c, "attribute 'amplitude' belongs to field=\"taylorgreen\"");
+        }
         g.fluid.push_back(f);
       } else if (n == "solid") {
         check_attributes(c, {"min", "max", "motion", "comment"});
@@ -309,6 +331,9 @@ struct Reader {
         g.slopes.push_back(sl);
       } else if (n == "tank") {
         check_attributes(c, {"min", "max", "layers", "top", "comment"});
+        if (g.periodic[0] || g.periodic[1] || g.periodic[2])
+          fail(c, "a <tank> draws walls across the periodic axes of <domain>",
+               "draw the walls of a periodic case with <solid> boxes");
         TankSpec t;
         t.interior = box(c);
         t.layers = integer(c, "layers", 1, 1, 20);

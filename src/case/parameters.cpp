@@ -28,6 +28,9 @@ std::vector<ParamDef> build_table() {
        "c0 = coefsound*sqrt(|g|*hswl) when speedsound is 0.", {}},
       {"speedsound", P::Real, "0", 0, 1e5, "m/s", "Reference speed of sound c0 (0 = from coefsound).", {}},
       {"hswl", P::Real, "0", 0, 1e5, "m", "Still-water height for c0 (0 = height of the fluid boxes).", {}},
+      {"BackgroundPressure", P::Real, "0", 0, 1e9, "Pa",
+       "Constant added to the Tait pressure, keeping it positive where the flow's own pressure is below the "
+       "reference (a Taylor-Green vortex); 0 = the plain Tait equation.", {}},
       {"gravity", P::Vec3, "0 0 -9.81", -1e3, 1e3, "m/s^2", "Gravity vector (x y z).", {}},
       {"rhopgradient", P::Enum, "hydrostatic", 0, kInf, "-",
        "Initial density: uniform rho0, or hydrostatic from each fluid box's surface.",

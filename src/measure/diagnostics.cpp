@@ -54,7 +54,7 @@ void divergence(const Kernel& w, const SimulationSetup& s, const Particles& p, D
     hi = Vec3d(std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z));
   }
   CellList cells;
-  cells.configure(lo, hi, c.support(), c.dim, 1);
+  cells.configure(lo, hi, c.support(), c.dim, 1, c.periodic);
   std::vector<std::uint32_t> original;  // original[sorted] = index in p; cell_begin is for the sorted order
   cells.build(p.pos, original);
   std::vector<Vec3d> pos(p.size());
@@ -66,9 +66,9 @@ void divergence(const Kernel& w, const SimulationSetup& s, const Particles& p, D
     const std::uint32_t ia = original[a];
     if (p.type[ia] != kFluid) continue;
     double div = 0;
-    cells.for_each_neighbour_range(pos[a], [&](std::uint32_t first, std::uint32_t last) {
+    cells.for_each_neighbour_range(pos[a], [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
       for (std::uint32_t b = first; b < last; ++b) {
-        const Vec3d r = pos[a] - pos[b];
+        const Vec3d r = pos[a] + shift - pos[b];
         const double r2 = norm2(r);
         if (r2 > support2 || r2 < 1e-18) continue;
         const std::uint32_t ib = original[b];

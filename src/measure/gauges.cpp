@@ -14,8 +14,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double horizontal_dist2(const Vec3d& a, const Vec3d& b, int dim) {
-  const double dx = a.x - b.x, dy = dim == 3 ? a.y - b.y : 0.0;
+// Distances between a particle and a gauge point take the nearest periodic image (where the domain is periodic).
+double horizontal_dist2(const Vec3d& a, const Vec3d& b, const Constants& c) {
+  const Vec3d d = c.periodic.nearest(a - b);
+  const double dx = d.x, dy = c.dim == 3 ? d.y : 0.0;
   return dx * dx + dy * dy;
 }
 
@@ -26,14 +28,14 @@ std::vector<double> elevation(const GaugeSpec& g, const Constants& c, const Part
   const double threshold = g.threshold > 0 ? g.threshold : (c.dim == 2 ? 0.4 : 0.5);
   std::vector<std::size_t> near;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.type[i] == kFluid && horizontal_dist2(p.pos[i], g.point, c.dim) <= s2 && p.pos[i].z >= g.zmin - support &&
+    if (p.type[i] == kFluid && horizontal_dist2(p.pos[i], g.point, c) <= s2 && p.pos[i].z >= g.zmin - support &&
         p.pos[i].z <= g.zmax + support)
       near.push_back(i);
   const auto kernel_sum = [&](double z) {
     const Vec3d x(g.point.x, g.point.y, z);
     double s = 0;
     for (auto i : near) {
-      const double r2 = norm2(p.pos[i] - x);
+      const double r2 = norm2(c.periodic.nearest(p.pos[i] - x));
       if (r2 <= s2) s += c.mass_fluid / p.rho[i] * w.w(real(std::sqrt(r2)));
     }
     return s;
@@ -56,12 +58,12 @@ std::vector<double> elevation(const GaugeSpec& g, const Constants& c, const Part
 // Shepard interpolation of velocity (3 values) or pressure (1) at a point, plus the kernel sum.
 std::vector<double> point_value(const GaugeSpec& g, const Constants& c, const Particles& p, bool velocity) {
   const WendlandC2 w(c.h, c.dim);
-  const TaitEos eos(c.rho0, c.gamma, c.c0);
+  const TaitEos eos(c.rho0, c.gamma, c.c0, c.background_pressure);
   const double s2 = c.support() * c.support();
   double sum = 0, vx = 0, vy = 0, vz = 0, pr = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != kFluid) continue;
-    const double r2 = norm2(p.pos[i] - g.point);
+    const double r2 = norm2(c.periodic.nearest(p.pos[i] - g.point));
     if (r2 > s2) continue;
     const double k = c.mass_fluid / p.rho[i] * w.w(real(std::sqrt(r2)));
     sum += k;
@@ -79,7 +81,7 @@ std::vector<double> max_z(const GaugeSpec& g, const Constants& c, const Particle
   const double d = g.distlimit > 0 ? g.distlimit : c.support();
   double top = kNaN;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.type[i] == kFluid && horizontal_dist2(p.pos[i], g.point, c.dim) <= d * d && !(p.pos[i].z <= top))
+    if (p.type[i] == kFluid && horizontal_dist2(p.pos[i], g.point, c) <= d * d && !(p.pos[i].z <= top))
       top = p.pos[i].z;
   return {top};
 }

@@ -3,28 +3,50 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace shoal {
 
-GridGeometry make_grid(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor) {
+GridGeometry make_grid(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor,
+                       const PeriodicBox& periodic) {
   const double cell_size = support / divisor;
   GridGeometry g;
   g.origin = min;
-  g.inv_cell = 1.0 / cell_size;
+  g.periodic = periodic;
+  g.inv_cell = Vec3d(1, 1, 1) * (1.0 / cell_size);
   const auto n = [&](double len) { return std::max(1, int(std::ceil(len / cell_size))); };
   g.nx = n(max.x - min.x);
   g.ny = dim == 2 ? 1 : n(max.y - min.y);
   g.nz = n(max.z - min.z);
-  if (dim == 2) g.origin.y = 0;
+  if (dim == 2) {
+    g.origin.y = 0;
+    if (periodic.len.y > 0) throw std::invalid_argument("a 2D case (x-z plane) cannot be periodic along y");
+  }
+  // A periodic axis holds a whole number of cells in its period, each at least support/divisor wide, and
+  // enough of them that no cell is seen twice from one particle (2 divisor + 1).
+  const auto periodic_axis = [&](double len, double lo, double& origin, double& inv, int& count, const char* axis) {
+    if (len <= 0) return;
+    count = int(std::floor(len / cell_size * (1 + 1e-12)));
+    if (count < 2 * divisor + 1)
+      throw std::invalid_argument(std::string("the periodic length along ") + axis +
+                                  " is too short for the kernel support: it needs at least " +
+                                  std::to_string((2 * divisor + 1) * cell_size) + " m");
+    origin = lo;
+    inv = count / len;
+  };
+  periodic_axis(periodic.len.x, periodic.lo.x, g.origin.x, g.inv_cell.x, g.nx, "x");
+  periodic_axis(periodic.len.y, periodic.lo.y, g.origin.y, g.inv_cell.y, g.ny, "y");
+  periodic_axis(periodic.len.z, periodic.lo.z, g.origin.z, g.inv_cell.z, g.nz, "z");
   const double cells = double(g.nx) * g.ny * g.nz;
   if (cells > 2e9) throw std::length_error("the cell grid would have more than 2e9 cells");
   return g;
 }
 
-void CellList::configure(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor) {
+void CellList::configure(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor,
+                         const PeriodicBox& periodic) {
   dim_ = dim;
   span_ = divisor;
-  geo_ = make_grid(min, max, support, dim, divisor);
+  geo_ = make_grid(min, max, support, dim, divisor, periodic);
   begin_.assign(geo_.cell_count() + 1, 0);
 }
 

@@ -8,15 +8,18 @@
 
 namespace shoal {
 
-// Cells of size support/divisor covering [min, max] (one cell along y in 2D).
-GridGeometry make_grid(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor);
+// Cells of size support/divisor covering [min, max] (one cell along y in 2D); a periodic axis covers its
+// period exactly instead (std::invalid_argument if it is too short for the kernel support).
+GridGeometry make_grid(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor,
+                       const PeriodicBox& periodic = {});
 
 class CellList {
  public:
   // Cells covering [min, max] for a search radius `support`: cells of size support/divisor, searched
   // `divisor` cells each way (1: 3 cells per axis, 2: 5 cells per axis of half size, which tests fewer
-  // candidate pairs). dim 2 uses one cell along y.
-  void configure(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor = 1);
+  // candidate pairs). dim 2 uses one cell along y. Periodic axes wrap (see make_grid).
+  void configure(const Vec3d& min, const Vec3d& max, double support, int dim, int divisor = 1,
+                 const PeriodicBox& periodic = {});
   // Sort: `order` receives the permutation (order[new] = old index); cell_begin is rebuilt for the
   // sorted positions. Stable: particles of one cell keep their relative order.
   void build(const std::vector<Vec3d>& pos, std::vector<std::uint32_t>& order);
@@ -25,10 +28,10 @@ class CellList {
   const std::vector<std::uint32_t>& cell_begin() const { return begin_; }
   int dim() const { return dim_; }
 
-  // Calls f(first, last) for each row of neighbouring cells of position p (particles [first, last)).
   int span() const { return span_; }
 
-  // Calls f(first, last) for each row of neighbouring cells of position p (particles [first, last)).
+  // Calls f(first, last, shift) for each row of neighbouring cells of position p: particles [first, last) are
+  // candidates of p + shift (shift is zero except across a periodic side).
   template <class F>
   void for_each_neighbour_range(const Vec3d& p, F&& f) const {
     for_each_neighbour_row(geo_, span_, begin_.data(), p, f);

@@ -68,7 +68,7 @@ void ParticleWriter::write(const Particles& p, const Constants& c, double time, 
   const std::string tmp = path + ".tmp";
   const hsize_t n = p.size();
   std::vector<real> pressure(n);
-  const TaitEos eos(c.rho0, c.gamma, c.c0);
+  const TaitEos eos(c.rho0, c.gamma, c.c0, c.background_pressure);
   for (std::size_t i = 0; i < n; ++i) pressure[i] = eos.pressure(p.rho[i]);
   std::vector<std::uint32_t> connectivity(n);
   std::iota(connectivity.begin(), connectivity.end(), 0u);

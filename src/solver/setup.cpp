@@ -39,6 +39,27 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   c.gravity = p.vec("gravity");
   if (spec.dim == 2 && c.gravity.y != 0) fail("gravity", "a 2D case (x-z plane) cannot have gravity along y");
   c.hydrostatic_init = p.integer("rhopgradient") == 2;
+  const BoxSpec& dom = spec.geometry.domain;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!spec.geometry.periodic[axis]) continue;
+    const double lo = axis == 0 ? dom.min.x : axis == 1 ? dom.min.y : dom.min.z;
+    const double len = (axis == 0 ? dom.max.x : axis == 1 ? dom.max.y : dom.max.z) - lo;
+    const double cells = len / c.dp;
+    const char* name = axis == 0 ? "x" : axis == 1 ? "y" : "z";
+    // The lattice is seamless across the periodic side only if the period holds a whole number of dp.
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      throw CaseError(dom.src.file, dom.src.line, "<domain> attribute 'periodic'",
+                      std::string("the periodic length along ") + name + " (" + std::to_string(len) +
+                          " m) is not a whole number of dp = " + std::to_string(c.dp),
+                      "make the domain length along " + std::string(name) + " a multiple of dp");
+    if (len < 3 * c.h * 2)
+      throw CaseError(dom.src.file, dom.src.line, "<domain> attribute 'periodic'",
+                      std::string("the periodic length along ") + name + " is shorter than 3 kernel supports (" +
+                          std::to_string(6 * c.h) + " m)",
+                      "enlarge the domain or decrease dp");
+    (axis == 0 ? c.periodic.lo.x : axis == 1 ? c.periodic.lo.y : c.periodic.lo.z) = lo;
+    (axis == 0 ? c.periodic.len.x : axis == 1 ? c.periodic.len.y : c.periodic.len.z) = len;
+  }
 
   double top = -1e300, bottom = 1e300;
   for (const auto& f : spec.geometry.fluid) { top = std::max(top, f.max.z); bottom = std::min(bottom, f.min.z); }
@@ -51,6 +72,7 @@ SimulationSetup make_setup(const CaseSpec& spec) {
     c.c0 = p.number("coefsound") * std::sqrt(g * c.hswl);
   }
   c.b = c.c0 * c.c0 * c.rho0 / c.gamma;
+  c.background_pressure = p.number("BackgroundPressure");
   c.mass_fluid = c.mass_bound = c.rho0 * std::pow(c.dp, spec.dim);
 
   Formulation& f = s.formulation;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "case/case_spec.hpp"
+#include "shoal/core/periodic_box.hpp"
 #include "shoal/core/vec.hpp"
 
 namespace shoal {
@@ -18,9 +19,11 @@ enum class BackendKind : int { Cpu = 0, Cuda = 1 };
 struct Constants {
   int dim = 2;
   double dp = 0, h = 0, rho0 = 1000, gamma = 7, c0 = 0, b = 0, hswl = 0;
+  double background_pressure = 0;  // added to the Tait pressure (BackgroundPressure)
   double mass_fluid = 0, mass_bound = 0;
   Vec3d gravity;
   bool hydrostatic_init = true;
+  PeriodicBox periodic;  // the domain's periodic axes (none by default)
   double eta2() const { return 0.01 * h * h; }
   double support() const { return 2.0 * h; }
 };

@@ -39,9 +39,11 @@ SHOAL_HD inline SurfaceState surface_classify(const Kernel& w, const SurfacePara
   if (in.type[a] != kFluid) { s.type = kInterior; return s; }
   SurfaceSums sums;
   bool wall = false;
-  for_each_neighbour_row(cells.geo, cells.span, cells.begin, in.pos[a], [&](std::uint32_t first, std::uint32_t last) {
+  for_each_neighbour_row(cells.geo, cells.span, cells.begin, in.pos[a],
+                         [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
+    const Vec3d pa = in.pos[a] + shift;
     for (std::uint32_t b = first; b < last; ++b) {
-      const Vec3f r(in.pos[a] - in.pos[b]);
+      const Vec3f r(pa - in.pos[b]);
       const real r2 = norm2(r);
       if (r2 > p.support2 || r2 < real(1e-18)) continue;
       wall = wall || in.type[b] != kFluid;
@@ -62,9 +64,11 @@ SHOAL_HD inline std::uint8_t surface_scan(const SurfaceParams& p, const Neighbou
   if (state[a].type != kSurface) return state[a].type;
   const Vec3f nrm = state[a].normal;
   bool occupied = false;
-  for_each_neighbour_row(cells.geo, cells.span, cells.begin, in.pos[a], [&](std::uint32_t first, std::uint32_t last) {
+  for_each_neighbour_row(cells.geo, cells.span, cells.begin, in.pos[a],
+                         [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
+    const Vec3d pa = in.pos[a] + shift;
     for (std::uint32_t b = first; b < last && !occupied; ++b) {
-      const Vec3f d(in.pos[b] - in.pos[a]);
+      const Vec3f d(in.pos[b] - pa);
       const real r2 = norm2(d);
       if (r2 > p.support2 || r2 < real(1e-18)) continue;
       occupied = in_scan_region(d, nrm, p.h, p.two_d);
@@ -86,10 +90,12 @@ SHOAL_HD inline SurfaceState surface_smooth(const Kernel& w, const SurfaceParams
   Vec3f sum = s.type == kSurface ? own * (w.w(real(0)) * surface_volume(p, in, a)) : Vec3f();
   real d_min = std::sqrt(p.support2);
   bool near = false, sharp = false;
-  for_each_neighbour_row(cells.geo, cells.span, cells.begin, in.pos[a], [&](std::uint32_t first, std::uint32_t last) {
+  for_each_neighbour_row(cells.geo, cells.span, cells.begin, in.pos[a],
+                         [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
+    const Vec3d pa = in.pos[a] + shift;
     for (std::uint32_t b = first; b < last; ++b) {
       if (in.type[b] != kFluid || type[b] != kSurface) continue;
-      const Vec3f r(in.pos[a] - in.pos[b]);
+      const Vec3f r(pa - in.pos[b]);
       const real r2 = norm2(r);
       // A neighbour at (float-rounded) exactly 2h has W ~ 0: not part of the surface's support.
       if (r2 > real(0.999) * p.support2 || r2 < real(1e-18)) continue;

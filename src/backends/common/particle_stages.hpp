@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "shoal/core/periodic_box.hpp"
 #include "shoal/physics/integrators.hpp"
 #include "shoal/physics/shifting.hpp"
 #include "solver/particles.hpp"
@@ -14,6 +15,7 @@ namespace shoal::stage {
 struct Params {
   real dt = 0, rho0 = 1000;
   Vec3f gravity;
+  PeriodicBox periodic;  // fluid that leaves through a periodic side re-enters at the other
 };
 
 // Symplectic predictor t^n -> t^{n+1/2}: fluid moves; dynamic walls integrate their density only.
@@ -21,7 +23,7 @@ SHOAL_HD inline void predictor(std::uint8_t type, Vec3d& pos, Vec3f& vel, real& 
                                const Params& p) {
   if (type == kFluid) {
     const auto s = integrate::symplectic_predictor({pos, vel, rho}, ace, drho, p.gravity, p.dt);
-    pos = s.pos; vel = s.vel; rho = s.rho;
+    pos = p.periodic.wrap(s.pos); vel = s.vel; rho = s.rho;
   } else {
     rho = integrate::clamp_wall_density(rho + real(0.5) * p.dt * drho, p.rho0);
   }
@@ -37,7 +39,7 @@ SHOAL_HD inline void corrector(std::uint8_t type, const Vec3d& pos0, const Vec3f
     Vec3f ds = shift ? law.displacement(*shift, norm(vel), p.dt) : Vec3f();
     if (advanced) ds += *advanced;
     const auto s = integrate::symplectic_corrector({pos0, vel0, rho0}, ace, drho, rho, p.gravity, p.dt);
-    pos = s.pos + Vec3d(ds); vel = s.vel; rho = s.rho;
+    pos = p.periodic.wrap(s.pos + Vec3d(ds)); vel = s.vel; rho = s.rho;
   } else {
     rho = integrate::clamp_wall_density(integrate::symplectic_density(rho0, rho, drho, p.dt), p.rho0);
   }
@@ -53,7 +55,7 @@ SHOAL_HD inline void verlet(std::uint8_t type, Vec3d& pos, Vec3f& vel, real& rho
   const auto s = integrate::verlet(prev, cur, ace, drho, p.gravity, p.dt, euler);
   if (type == kFluid) {
     const Vec3f ds = shift ? law.displacement(*shift, norm(cur.vel), p.dt) : Vec3f();
-    pos = s.pos + Vec3d(ds); vel = s.vel; rho = s.rho;
+    pos = p.periodic.wrap(s.pos + Vec3d(ds)); vel = s.vel; rho = s.rho;
   } else {
     rho = integrate::clamp_wall_density(s.rho, p.rho0);
   }

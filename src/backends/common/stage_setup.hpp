@@ -54,6 +54,7 @@ inline stage::Params make_stage_params(const SimulationSetup& s, double dt) {
   p.dt = real(dt);
   p.rho0 = real(s.constants.rho0);
   p.gravity = Vec3f(s.constants.gravity);
+  p.periodic = s.constants.periodic;
   return p;
 }
 

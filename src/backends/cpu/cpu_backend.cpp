@@ -60,9 +60,9 @@ class CpuBackend final : public Backend {
   static constexpr int kCellDivisor = SHOAL_CELL_DIVISOR;
   CpuBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
              const Vec3d& domain_max)
-      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0), forces_(select_forces(s)) {
+      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0, s.constants.background_pressure), forces_(select_forces(s)) {
     if (s.run.threads > 0) omp_set_num_threads(s.run.threads);
-    cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim, kCellDivisor);
+    cells_.configure(grid_min, grid_max, s.constants.support(), s.constants.dim, kCellDivisor, s.constants.periodic);
     shift_law_ = make_shift_law(s);
     advanced_ = s.formulation.advanced_shifting();
     if (advanced_) {

@@ -20,9 +20,11 @@ StepMaxima compute_forces(const Terms& t, const CellList& cells, const Interacti
   for (long a = 0; a < n; ++a) {
     const PairSide side = make_side(t, in.pos[a], in.vel[a], in.rho[a], in.press[a], in.inv_rho[a], in.type[a]);
     PairSums sums;
-    cells.for_each_neighbour_range(side.pos, [&](std::uint32_t first, std::uint32_t last) {
+    cells.for_each_neighbour_range(side.pos, [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
+      PairSide here = side;  // a's image across a periodic side (shift is zero elsewhere)
+      here.pos += shift;
       for (std::uint32_t b = first; b < last; ++b)
-        add_neighbour(t, side, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b]);
+        add_neighbour(t, here, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b]);
     });
     const PairResult r = finish(t, side, sums);
     out.ace[a] = r.ace;

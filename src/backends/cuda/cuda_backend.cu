@@ -65,7 +65,7 @@ class CudaBackend final : public Backend {
  public:
   CudaBackend(const SimulationSetup& s, const Vec3d& grid_min, const Vec3d& grid_max, const Vec3d& domain_min,
               const Vec3d& domain_max)
-      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0) {
+      : setup_(s), eos_(s.constants.rho0, s.constants.gamma, s.constants.c0, s.constants.background_pressure) {
     int count = 0;
     const cudaError_t e = cudaGetDeviceCount(&count);
     if (e != cudaSuccess || count == 0)
@@ -79,7 +79,8 @@ class CudaBackend final : public Backend {
     check(cudaGetDeviceProperties(&prop, s.run.gpu), "device properties");
     device_name_ = prop.name;
     forces_ = select_device_forces(s);
-    cells_.configure(make_grid(grid_min, grid_max, s.constants.support(), s.constants.dim, SHOAL_CELL_DIVISOR),
+    cells_.configure(make_grid(grid_min, grid_max, s.constants.support(), s.constants.dim, SHOAL_CELL_DIVISOR,
+                               s.constants.periodic),
                      SHOAL_CELL_DIVISOR);
     shift_law_ = make_shift_law(s);
     advanced_ = s.formulation.advanced_shifting();

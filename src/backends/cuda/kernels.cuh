@@ -37,9 +37,12 @@ __global__ void __launch_bounds__(kThreads) forces_kernel(Terms t, DeviceGrid gr
   if (a < in.n) {
     const PairSide side = make_side(t, in.pos[a], in.vel[a], in.rho[a], in.press[a], in.inv_rho[a], in.type[a]);
     PairSums sums;
-    for_each_neighbour_row(grid.geo, grid.span, grid.begin, side.pos, [&](std::uint32_t first, std::uint32_t last) {
+    for_each_neighbour_row(grid.geo, grid.span, grid.begin, side.pos,
+                           [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
+      PairSide here = side;  // a's image across a periodic side (shift is zero elsewhere)
+      here.pos += shift;
       for (std::uint32_t b = first; b < last; ++b)
-        add_neighbour(t, side, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b]);
+        add_neighbour(t, here, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b]);
     });
     r = finish(t, side, sums);
     out.ace[a] = r.ace;
