@@ -27,6 +27,9 @@ std::vector<ParamDef> build_table() {
       {"coefsound", P::Real, "20", 1, 1000, "-",
        "c0 = coefsound*sqrt(|g|*hswl) when speedsound is 0.", {}},
       {"speedsound", P::Real, "0", 0, 1e5, "m/s", "Reference speed of sound c0 (0 = from coefsound).", {}},
+      {"DivCleanKp", P::Real, "0", 0, 1000, "-",
+       "Divergence cleaning (Fourtakas et al. 2025): kappa of the local speed c_a = kappa sqrt(P_a/rho_a) "
+       "that damps the psi field (0 = off; the paper uses 20). Symplectic only.", {}},
       {"hswl", P::Real, "0", 0, 1e5, "m", "Still-water height for c0 (0 = height of the fluid boxes).", {}},
       {"BackgroundPressure", P::Real, "0", 0, 1e9, "Pa",
        "Constant added to the Tait pressure, keeping it positive where the flow's own pressure is below the "
@@ -151,7 +154,6 @@ std::string unsupported_reason(const std::string& key) {
   static const std::map<std::string, std::string> planned = {
       {"ShiftAdvALE", "ALE terms are not implemented yet"},
       {"ShiftAdvNCPress", "non-conservative pressure is not implemented yet"},
-      {"DivCleanKp", "divergence cleaning is not implemented yet"},
       {"Boundary", "only DBC walls exist (mDBC is not implemented); remove the key"},
       {"SlipMode", "only DBC walls exist (mDBC is not implemented); remove the key"},
       {"RigidAlgorithm", "floating bodies are not implemented"},

@@ -93,6 +93,10 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   if (f.advanced_shifting() && f.step == StepAlgorithm::Verlet)
     fail("Shifting", "advanced shifting needs the Symplectic scheme (its free-surface pass runs at the predictor)",
          "set StepAlgorithm=symplectic");
+  f.div_clean_kp = p.number("DivCleanKp");
+  if (f.divergence_cleaning() && f.step == StepAlgorithm::Verlet)
+    fail("DivCleanKp", "divergence cleaning needs the Symplectic scheme (psi is integrated like the density there)",
+         "set StepAlgorithm=symplectic, or DivCleanKp=0");
   f.cfl = p.number("CFLnumber");
   f.dt_ini = p.number("DtIni") > 0 ? p.number("DtIni") : c.h / c.c0;
   f.dt_min = p.number("DtMin") > 0 ? p.number("DtMin") : p.number("CoefDtMin") * c.h / c.c0;

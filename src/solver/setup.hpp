@@ -38,6 +38,8 @@ struct Formulation {
   double shift_adv_coef = -0.01;
   bool advanced_shifting() const { return shifting == 4; }
   double shift_coef = -2, shift_tfs = 0;
+  double div_clean_kp = 0;  // divergence cleaning kappa (0 = off)
+  bool divergence_cleaning() const { return div_clean_kp > 0; }
   bool shift_lind = false;
   StepAlgorithm step = StepAlgorithm::Symplectic;
   int verlet_steps = 40;

@@ -9,7 +9,7 @@ namespace shoal::testing {
 struct ParticleArrays {
   std::vector<Vec3d> pos;
   std::vector<Vec3f> vel, ace;
-  std::vector<real> rho, press, drho, inv_rho;
+  std::vector<real> rho, press, drho, inv_rho, psi, dpsi;
   std::vector<std::uint8_t> type;
   std::vector<ShiftAccum> shift;
   CellList cells;
@@ -24,13 +24,15 @@ struct ParticleArrays {
     const std::size_t n = pos.size();
     vel.assign(n, Vec3f()); ace.assign(n, Vec3f()); rho.assign(n, 1000); press.assign(n, 0); drho.assign(n, 0);
     shift.assign(n, ShiftAccum{});
+    psi.assign(n, 0); dpsi.assign(n, 0);
   }
   InteractionInput in() {
     inv_rho.resize(rho.size());
     for (std::size_t i = 0; i < rho.size(); ++i) inv_rho[i] = real(1) / rho[i];
-    return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), inv_rho.data(), type.data()};
+    return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), inv_rho.data(), type.data(),
+            psi.data()};
   }
-  InteractionOutput out() { return {ace.data(), drho.data(), shift.data()}; }
+  InteractionOutput out() { return {ace.data(), drho.data(), shift.data(), dpsi.data()}; }
 };
 
 }  // namespace shoal::testing

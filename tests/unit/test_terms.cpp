@@ -229,3 +229,69 @@ TEST(Integrators, SymplecticDensityIsExponentialToSecondOrder) {
 
 }  // namespace
 }  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// Divergence cleaning (shoal/physics/divergence_cleaning.hpp) on a jittered patch with random velocities,
+// densities and psi, nothing else acting (P = 0, no viscosity): the pair force is antisymmetric, so
+// sum_a m_a a_a = 0; and the coupling exchanges energy exactly between the flow and psi,
+// sum_a m_a u_a . a_a + sum_a m_a psi_a (d psi_a/dt) / c0^2 = 0. Both hold to float round-off of the sums
+// (relative 1e-5 of the sum of magnitudes; the pair terms are float).
+TEST(DivergenceCleaning, ConservesMomentumAndExchangesEnergyExactly) {
+  const int dim = 2;
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * dp * dp, c0 = 20;
+  Patch p = make_patch(30, dp, dim, 0.25, 11, h);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    p.vel[i] = Vec3f(real(u(rng)), 0, real(u(rng)));
+    p.rho[i] = real(rho0 * (1 + 0.02 * u(rng)));
+    p.psi[i] = real(50 * u(rng));
+  }
+  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, DivergenceCleaning> t;
+  t.kernel = WendlandC2(h, dim);
+  t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
+  t.mass_fluid = t.mass_bound = real(mass);
+  t.two_d = true;
+  t.cleaning.c0sq = real(c0 * c0); t.cleaning.kappa = 20; t.cleaning.inv_h = real(1 / h);
+  compute_forces(t, p.cells, p.in(), p.out());
+  Vec3d momentum, scale;
+  double exchange = 0, exchange_scale = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const Vec3d f = Vec3d(p.ace[i]) * mass;
+    momentum += f;
+    scale += Vec3d(std::abs(f.x), 0, std::abs(f.z));
+    const double kin = mass * dot(Vec3d(p.vel[i]), Vec3d(p.ace[i]));
+    const double pot = mass * p.psi[i] * p.dpsi[i] / (c0 * c0);
+    exchange += kin + pot;
+    exchange_scale += std::abs(kin) + std::abs(pot);
+  }
+  EXPECT_LT(std::abs(momentum.x), 1e-5 * scale.x);
+  EXPECT_LT(std::abs(momentum.z), 1e-5 * scale.z);
+  EXPECT_GT(exchange_scale, 0);
+  EXPECT_LT(std::abs(exchange), 1e-5 * exchange_scale);
+}
+
+// The psi equation: with P > 0 the damping is psi c_a / h, c_a = kappa sqrt(P/rho) (Fourtakas et al. 2025);
+// with P <= 0 there is none; and it is the continuity sum times c0^2 otherwise.
+TEST(DivergenceCleaning, RateIsMinusCSquaredDivUMinusPsiOverTau) {
+  DivergenceCleaning c;
+  c.c0sq = 400; c.kappa = 20; c.inv_h = 100;
+  const real speed = c.local_speed(2000, real(1.0 / 1000));
+  EXPECT_NEAR(speed, 20 * std::sqrt(2.0), 1e-4);
+  EXPECT_EQ(c.local_speed(-5, real(1.0 / 1000)), 0);
+  EXPECT_NEAR(c.rate(real(0.5), 3, speed), 400 * 0.5 - 3 * speed * 100, 1e-2);
+  EXPECT_NEAR(integrate::psi_predictor(1, 4, real(0.5)), 2, 1e-6);
+  EXPECT_NEAR(integrate::psi_corrector(1, 4, real(0.5)), 3, 1e-6);
+}
+
+// BackgroundPressure adds a constant to the Tait pressure, and the inverse ignores it.
+TEST(TaitEos, BackgroundPressureIsAConstantOffset) {
+  const TaitEos plain(1000, 7, 20), shifted(1000, 7, 20, 250);
+  for (real rho : {real(990), real(1000), real(1013)}) EXPECT_NEAR(shifted.pressure(rho) - plain.pressure(rho), 250, 1e-2);
+  EXPECT_NEAR(shifted.density(0), 1000, 1e-9);
+}
+
+}  // namespace
+}  // namespace shoal

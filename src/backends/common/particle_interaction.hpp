@@ -7,6 +7,7 @@
 
 #include "shoal/physics/continuity.hpp"
 #include "shoal/physics/density_diffusion.hpp"
+#include "shoal/physics/divergence_cleaning.hpp"
 #include "shoal/physics/kernels.hpp"
 #include "shoal/physics/pressure_gradient.hpp"
 #include "shoal/physics/shifting.hpp"
@@ -15,14 +16,17 @@
 
 namespace shoal {
 
-template <class Kernel, class Viscosity, class Diffusion, class Shifting = NoShifting>
+template <class Kernel, class Viscosity, class Diffusion, class Shifting = NoShifting,
+          class Cleaning = NoDivergenceCleaning>
 struct ForceTerms {
   using KernelType = Kernel;
   using ShiftingType = Shifting;
+  using CleaningType = Cleaning;
   Kernel kernel;
   Viscosity viscosity;
   Diffusion diffusion;
   Shifting shifting;
+  Cleaning cleaning;
   real support2 = 0, eta2 = 0, mass_fluid = 0, mass_bound = 0;
   bool two_d = true;
 };
@@ -33,7 +37,7 @@ SHOAL_HD inline real hd_max(real a, real b) { return a > b ? a : b; }
 struct PairSide {
   Vec3d pos;
   Vec3f vel;
-  real rho = 0, press = 0, inv_rho = 0, tensile = 0;
+  real rho = 0, press = 0, inv_rho = 0, tensile = 0, psi = 0;
   bool fluid = true;
 };
 
@@ -52,14 +56,22 @@ struct PairResult {
   Vec3f ace;
   real drho = 0;
   ShiftAccum shift;
-  real ace_norm = 0, vel_norm = 0, visc_dt = 0;
+  real dpsi = 0;  // divergence cleaning
+  real ace_norm = 0, vel_norm = 0, visc_dt = 0, clean_speed = 0;
 };
+
+// psi of particle b when divergence cleaning is on (0, and no load, when it is off).
+template <class Terms, class Input>
+SHOAL_HD inline real psi_of(const Input& in, std::uint32_t b) {
+  if constexpr (Terms::CleaningType::active) return in.psi[b];
+  else return real(0);
+}
 
 template <class Terms>
 SHOAL_HD inline PairSide make_side(const Terms& t, const Vec3d& pos, const Vec3f& vel, real rho, real press,
-                                   real inv_rho, std::uint8_t type) {
+                                   real inv_rho, std::uint8_t type, real psi = 0) {
   PairSide a;
-  a.pos = pos; a.vel = vel; a.rho = rho; a.press = press; a.inv_rho = inv_rho; a.fluid = type == kFluid;
+  a.pos = pos; a.vel = vel; a.rho = rho; a.press = press; a.inv_rho = inv_rho; a.fluid = type == kFluid; a.psi = psi;
   if constexpr (Terms::KernelType::has_tensile_correction) a.tensile = Terms::KernelType::tensile_r(press, rho);
   (void)t;
   return a;
@@ -68,7 +80,8 @@ SHOAL_HD inline PairSide make_side(const Terms& t, const Vec3d& pos, const Vec3f
 // One candidate neighbour b (the caller need not filter by distance: this does).
 template <class Terms>
 SHOAL_HD inline void add_neighbour(const Terms& t, const PairSide& a, PairSums& s, const Vec3d& pos_b,
-                                   const Vec3f& vel_b, real rho_b, real press_b, real inv_rho_b, std::uint8_t type_b) {
+                                   const Vec3f& vel_b, real rho_b, real press_b, real inv_rho_b, std::uint8_t type_b,
+                                   real psi_b = 0) {
   const Vec3f r(a.pos - pos_b);  // difference in double, then rounded: exact to float anywhere in the domain
   const real r2 = norm2(r);
   if (r2 > t.support2 || r2 < real(1e-18)) return;
@@ -94,6 +107,9 @@ SHOAL_HD inline void add_neighbour(const Terms& t, const PairSide& a, PairSums& 
 #endif
   if constexpr (Terms::ShiftingType::active)
     t.shifting.pair(s.shift, volume_b, grad_w, dot(r, grad_w), wall_b, type_b == kFixedBound);
+  if constexpr (Terms::CleaningType::active)
+    s.ace += t.cleaning.pair(a.psi, psi_b, mass_b, a.inv_rho, inv_rho_b, grad_w, wall_b);
+  (void)psi_b;
 }
 
 template <class Terms>
@@ -111,6 +127,10 @@ SHOAL_HD inline PairResult finish(const Terms& t, const PairSide& a, const PairS
   if (a.fluid) {
     out.ace_norm = norm(out.ace);
     out.vel_norm = norm(a.vel);
+    if constexpr (Terms::CleaningType::active) {
+      out.clean_speed = t.cleaning.local_speed(a.press, a.inv_rho);
+      out.dpsi = t.cleaning.rate(s.div_sum, a.psi, out.clean_speed);
+    }
   }
   return out;
 }

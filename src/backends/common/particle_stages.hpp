@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "shoal/core/periodic_box.hpp"
+#include "shoal/physics/divergence_cleaning.hpp"
 #include "shoal/physics/integrators.hpp"
 #include "shoal/physics/shifting.hpp"
 #include "solver/particles.hpp"
@@ -59,6 +60,14 @@ SHOAL_HD inline void verlet(std::uint8_t type, Vec3d& pos, Vec3f& vel, real& rho
   } else {
     rho = integrate::clamp_wall_density(s.rho, p.rho0);
   }
+}
+
+// Divergence cleaning's psi (fluid only; walls have none) through the Symplectic stages.
+SHOAL_HD inline void psi_predictor(std::uint8_t type, real& psi, real dpsi, real dt) {
+  psi = type == kFluid ? integrate::psi_predictor(psi, dpsi, dt) : real(0);
+}
+SHOAL_HD inline void psi_corrector(std::uint8_t type, real psi0, real& psi, real dpsi, real dt) {
+  psi = type == kFluid ? integrate::psi_corrector(psi0, dpsi, dt) : real(0);
 }
 
 // Limits a fluid particle must stay inside (RhopOutMin/Max and the domain box).

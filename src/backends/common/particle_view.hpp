@@ -17,12 +17,14 @@ struct InteractionInput {
   const real* press = nullptr;
   const real* inv_rho = nullptr;  // 1/rho, computed with the pressure (saves two divisions per pair)
   const std::uint8_t* type = nullptr;
+  const real* psi = nullptr;  // divergence cleaning's psi, only when it is on
 };
 
 struct InteractionOutput {
   Vec3f* ace = nullptr;  // SPH acceleration, without gravity
   real* drho = nullptr;  // d rho / dt
   ShiftAccum* shift = nullptr;  // only when shifting is on
+  real* dpsi = nullptr;         // d psi / dt, only when divergence cleaning is on
 };
 
 }  // namespace shoal

@@ -1,4 +1,4 @@
-// From the run-time formulation (XML keys Kernel, ViscoTreatment, DensityDT, Shifting) to one compiled
+// From the run-time formulation (XML keys Kernel, ViscoTreatment, DensityDT, Shifting, DivCleanKp) to one compiled
 // combination of term types: with_force_terms(setup, f) builds the ForceTerms of the selected
 // combination and calls f(terms). f is a generic lambda; each backend instantiates its own loop for every
 // combination (so a term that is off is not in the loop at all) and returns a handle of one type.
@@ -15,14 +15,16 @@ namespace shoal {
 
 namespace term_selection_detail {
 
-template <class F, class K, class V, class D, class S>
-auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, const D& diffusion, const S& shifting) {
-  ForceTerms<K, V, D, S> terms;
+template <class F, class K, class V, class D, class S, class C>
+auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, const D& diffusion, const S& shifting,
+           const C& cleaning) {
+  ForceTerms<K, V, D, S, C> terms;
   const Constants& c = s.constants;
   terms.kernel = kernel;
   terms.viscosity = visco;
   terms.diffusion = diffusion;
   terms.shifting = shifting;
+  terms.cleaning = cleaning;
   terms.support2 = real(c.support() * c.support());
   terms.eta2 = real(c.eta2());
   terms.mass_fluid = real(c.mass_fluid);
@@ -31,13 +33,23 @@ auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, con
   return f(terms);
 }
 
+template <class F, class K, class V, class D, class S>
+auto with_cleaning(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d, const S& sh) {
+  if (!s.formulation.divergence_cleaning()) return build(s, f, k, v, d, sh, NoDivergenceCleaning{});
+  DivergenceCleaning clean;
+  clean.c0sq = real(s.constants.c0 * s.constants.c0);
+  clean.kappa = real(s.formulation.div_clean_kp);
+  clean.inv_h = real(1.0 / s.constants.h);
+  return build(s, f, k, v, d, sh, clean);
+}
+
 template <class F, class K, class V, class D>
 auto with_shifting(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d) {
   // Advanced shifting (4) needs no sums in the force loop: its own pre-interaction pass computes them.
-  if (s.formulation.shifting == 0 || s.formulation.advanced_shifting()) return build(s, f, k, v, d, NoShifting{});
+  if (s.formulation.shifting == 0 || s.formulation.advanced_shifting()) return with_cleaning(s, f, k, v, d, NoShifting{});
   StandardShifting shift;
   shift.mode = s.formulation.shifting;
-  return build(s, f, k, v, d, shift);
+  return with_cleaning(s, f, k, v, d, shift);
 }
 
 template <class F, class K, class V>
@@ -85,13 +97,15 @@ auto with_force_terms(const SimulationSetup& s, F&& f) {
   return term_selection_detail::with_viscosity(s, f, CubicSpline(c.h, c.dim));
 }
 
-// "kernel + viscosity + diffusion + shifting", for the log.
+// "kernel + viscosity + diffusion + shifting [+ divergence cleaning]", for the log.
 template <class Terms>
 std::string describe(const SimulationSetup& s, const Terms& t) {
   (void)t;
   using T = std::decay_t<decltype(t)>;
-  return std::string(name_of(s.formulation.kernel)) + " + " + decltype(T::viscosity)::name + " + " +
-         decltype(T::diffusion)::name + " + " + decltype(T::shifting)::name;
+  std::string d = std::string(name_of(s.formulation.kernel)) + " + " + decltype(T::viscosity)::name + " + " +
+                  decltype(T::diffusion)::name + " + " + decltype(T::shifting)::name;
+  if (T::CleaningType::active) d += std::string(" + ") + T::CleaningType::name;
+  return d;
 }
 
 }  // namespace shoal

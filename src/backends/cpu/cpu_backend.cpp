@@ -36,13 +36,14 @@ struct ForceKernel {
   ForcesFn fn = nullptr;
   std::string description;
   bool shifting = false;
+  bool cleaning = false;
 };
 
 ForceKernel select_forces(const SimulationSetup& s) {
   return with_force_terms(s, [&](const auto& terms) {
     using Terms = std::decay_t<decltype(terms)>;
     return ForceKernel{std::make_shared<Terms>(terms), &forces_entry<Terms>, describe(s, terms),
-                       Terms::ShiftingType::active};
+                       Terms::ShiftingType::active, Terms::CleaningType::active};
   });
 }
 
@@ -91,6 +92,7 @@ class CpuBackend final : public Backend {
     press_.assign(size(), 0);
     inv_rho_.assign(size(), 0);
     if (forces_.shifting) shift_.assign(size(), ShiftAccum{});  // allocated only when shifting is on
+    if (forces_.cleaning) { psi_.assign(size(), 0); dpsi_.assign(size(), 0); }  // only with divergence cleaning
   }
   void download(Particles& p) const override {
     p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
@@ -112,7 +114,8 @@ class CpuBackend final : public Backend {
   std::size_t memory_bytes() const override {
     const std::size_t per = sizeof(Vec3d) * 2 + sizeof(Vec3f) * 5 + sizeof(real) * 6 + 1 + 4 * 3;
     return per * size() + cells_.cell_begin().size() * 4 + shift_.capacity() * sizeof(ShiftAccum) +
-           surface_.capacity() * sizeof(SurfaceState) + adv_shift_.capacity() * sizeof(Vec3f);
+           surface_.capacity() * sizeof(SurfaceState) + adv_shift_.capacity() * sizeof(Vec3f) +
+           (psi_.capacity() + psi0_.capacity() + dpsi_.capacity()) * sizeof(real);
   }
 
   StepMaxima interact() override {
@@ -127,8 +130,10 @@ class CpuBackend final : public Backend {
       press_[i] = eos_.pressure(rho_[i]);
       inv_rho_[i] = real(1) / rho_[i];
     }
-    InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
-    InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr};
+    InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data(),
+                        forces_.cleaning ? psi_.data() : nullptr};
+    InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr,
+                          forces_.cleaning ? dpsi_.data() : nullptr};
     return forces_.fn(forces_.terms.get(), cells_, in, out);
   }
 
@@ -139,6 +144,11 @@ class CpuBackend final : public Backend {
     const long n = long(size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) stage::predictor(type_[i], pos_[i], vel_[i], rho_[i], ace_[i], drho_[i], p);
+    if (forces_.cleaning) {
+      psi0_ = psi_;
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < n; ++i) stage::psi_predictor(type_[i], psi_[i], dpsi_[i], p.dt);
+    }
     predicted_ = true;
   }
 
@@ -151,6 +161,10 @@ class CpuBackend final : public Backend {
     for (long i = 0; i < n; ++i)
       stage::corrector(type_[i], pos0_[i], vel0_[i], rho0_[i], pos_[i], vel_[i], rho_[i], ace_[i], drho_[i],
                        shifting ? &shift_[i] : nullptr, shift_law_, advanced_ ? &adv_shift_[i] : nullptr, p);
+    if (forces_.cleaning) {
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < n; ++i) stage::psi_corrector(type_[i], psi0_[i], psi_[i], dpsi_[i], p.dt);
+    }
     predicted_ = false;
   }
 
@@ -215,6 +229,7 @@ class CpuBackend final : public Backend {
       pos_ = pos_prev_; vel_ = vel_prev_; rho_ = rho_prev_;
     } else if (!pos0_.empty()) {
       pos_ = pos0_; vel_ = vel0_; rho_ = rho0_;
+      if (forces_.cleaning) psi_ = psi0_;
     }
   }
 
@@ -264,6 +279,7 @@ class CpuBackend final : public Backend {
     permute(rho_, order_, scratch_f_);
     permute(type_, order_, scratch_u8_);
     permute(id_, order_, scratch_u32_);
+    if (forces_.cleaning) permute(psi_, order_, scratch_f_);
     if (has_bodies_) {
       permute(body_, order_, scratch_u8_);
       permute(origin_, order_, scratch_d3_);
@@ -276,6 +292,7 @@ class CpuBackend final : public Backend {
       permute(pos0_, order_, scratch_d3_);
       permute(vel0_, order_, scratch_f3_);
       permute(rho0_, order_, scratch_f_);
+      if (forces_.cleaning) permute(psi0_, order_, scratch_f_);
       if (advanced_) {
         permute(adv_shift_, order_, scratch_f3_);
         permute(surface_, order_, scratch_surface_);
@@ -290,12 +307,14 @@ class CpuBackend final : public Backend {
       pos_[j] = pos_[i]; vel_[j] = vel_[i]; rho_[j] = rho_[i]; type_[j] = type_[i]; id_[j] = id_[i];
       pos_prev_[j] = pos_prev_[i]; vel_prev_[j] = vel_prev_[i]; rho_prev_[j] = rho_prev_[i];
       if (has_bodies_) { body_[j] = body_[i]; origin_[j] = origin_[i]; }
+      if (forces_.cleaning) psi_[j] = psi_[i];
       ++j;
     }
     if (has_bodies_) { body_.resize(j); origin_.resize(j); }
     pos_.resize(j); pos_prev_.resize(j); vel_.resize(j); rho_.resize(j); type_.resize(j); id_.resize(j); vel_prev_.resize(j); rho_prev_.resize(j);
     ace_.resize(j); drho_.resize(j); press_.resize(j); inv_rho_.resize(j);
     if (forces_.shifting) shift_.resize(j);
+    if (forces_.cleaning) { psi_.resize(j); dpsi_.resize(j); }
   }
 
   SimulationSetup setup_;
@@ -310,6 +329,7 @@ class CpuBackend final : public Backend {
   bool predicted_ = false;
   bool has_bodies_ = false;
   std::vector<ShiftAccum> shift_;
+  std::vector<real> psi_, psi0_, dpsi_;  // divergence cleaning only
   ShiftLaw shift_law_;
   stage::Limits limits_;
   bool advanced_ = false;  // advanced shifting: the arrays below exist only then

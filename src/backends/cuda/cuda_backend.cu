@@ -42,13 +42,14 @@ struct DeviceForces {
   LaunchFn launch = nullptr;
   std::string description;
   bool shifting = false;
+  bool cleaning = false;
 };
 
 DeviceForces select_device_forces(const SimulationSetup& s) {
   return with_force_terms(s, [&](const auto& terms) {
     using Terms = std::decay_t<decltype(terms)>;
     return DeviceForces{std::make_shared<Terms>(terms), &launch_forces<Terms>, describe(s, terms),
-                        Terms::ShiftingType::active};
+                        Terms::ShiftingType::active, Terms::CleaningType::active};
   });
 }
 
@@ -89,7 +90,7 @@ class CudaBackend final : public Backend {
       surface_params_ = make_surface_params(s);
     }
     limits_ = make_limits(s, domain_min, domain_max);
-    counters_.resize(3);
+    counters_.resize(4);
     if (!s.damping.empty()) {
       zones_.upload(s.damping);
     }
@@ -119,6 +120,11 @@ class CudaBackend final : public Backend {
     }
     ace_.resize(n_); drho_.resize(n_); press_.resize(n_); inv_rho_.resize(n_);
     if (forces_.shifting) shift_.resize(n_);  // allocated only when shifting is on
+    if (forces_.cleaning) {  // only with divergence cleaning: psi starts at 0
+      psi_.resize(n_); dpsi_.resize(n_);
+      check(cudaMemset(psi_.data(), 0, n_ * sizeof(real)), "psi reset");
+      check(cudaMemset(dpsi_.data(), 0, n_ * sizeof(real)), "dpsi reset");
+    }
     predicted_ = false;
     check(cudaDeviceSynchronize(), "upload");
   }
@@ -146,15 +152,16 @@ class CudaBackend final : public Backend {
            ace_.bytes() + drho_.bytes() + press_.bytes() + inv_rho_.bytes() + shift_.bytes() + order_.bytes() +
            scratch_d3_.bytes() + scratch_f3_.bytes() + scratch_f_.bytes() + scratch_u8_.bytes() + scratch_u32_.bytes() +
            cells_.bytes() + classified_.bytes() + surface_.bytes() + scratch_surface_.bytes() + surface_type_.bytes() +
-           adv_shift_.bytes();
+           adv_shift_.bytes() + psi_.bytes() + psi0_.bytes() + dpsi_.bytes();
   }
 
   StepMaxima interact() override {
     sort_by_cell();
     launch_forces_only();
-    unsigned m[3];
+    unsigned m[4];
     check(cudaMemcpy(m, counters_.data(), sizeof m, cudaMemcpyDeviceToHost), "step maxima");
-    return {double(bits_to_float(m[0])), double(bits_to_float(m[1])), double(bits_to_float(m[2]))};
+    return {double(bits_to_float(m[0])), double(bits_to_float(m[1])), double(bits_to_float(m[2])),
+            double(bits_to_float(m[3]))};
   }
 
   void symplectic_predictor(double dt) override {
@@ -162,6 +169,10 @@ class CudaBackend final : public Backend {
     pos0_.copy_from(pos_); vel0_.copy_from(vel_); rho0_.copy_from(rho_);
     if (n_) cuda::predictor_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos_.data(), vel_.data(), rho_.data(),
                                                              ace_.data(), drho_.data(), make_stage_params(setup_, dt));
+    if (forces_.cleaning && n_) {
+      psi0_.copy_from(psi_);
+      cuda::psi_predictor_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), psi_.data(), dpsi_.data(), real(dt));
+    }
     check(cudaGetLastError(), "predictor");
     predicted_ = true;
   }
@@ -174,6 +185,9 @@ class CudaBackend final : public Backend {
                                                            forces_.shifting ? shift_.data() : nullptr, shift_law_,
                                                            advanced_ ? adv_shift_.data() : nullptr,
                                                            make_stage_params(setup_, dt));
+    if (forces_.cleaning && n_)
+      cuda::psi_corrector_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), psi0_.data(), psi_.data(),
+                                                               dpsi_.data(), real(dt));
     check(cudaGetLastError(), "corrector");
     predicted_ = false;
   }
@@ -220,7 +234,7 @@ class CudaBackend final : public Backend {
     order_.upload(keep);
     permute_state(true);
     n_ = std::uint32_t(keep.size());
-    ace_.shrink(n_); drho_.shrink(n_); press_.shrink(n_); inv_rho_.shrink(n_); shift_.shrink(n_);
+    ace_.shrink(n_); drho_.shrink(n_); press_.shrink(n_); inv_rho_.shrink(n_); shift_.shrink(n_); dpsi_.shrink(n_);
     return {};
   }
 
@@ -247,6 +261,7 @@ class CudaBackend final : public Backend {
       pos_.copy_from(pos_prev_); vel_.copy_from(vel_prev_); rho_.copy_from(rho_prev_);
     } else if (!pos0_.empty()) {
       pos_.copy_from(pos0_); vel_.copy_from(vel0_); rho_.copy_from(rho0_);
+      if (forces_.cleaning) psi_.copy_from(psi0_);
     }
     check(cudaDeviceSynchronize(), "rewind");
   }
@@ -278,7 +293,7 @@ class CudaBackend final : public Backend {
     // Worst case per particle: state (pos, vel, rho, type, id, body, origin), the saved state of the step,
     // interaction outputs, sort keys and the reorder scratch of the widest field.
     const std::size_t per = 2 * 24 + 2 * 12 + 2 * 4 + 1 + 4 + 1 + 24 + 12 + 4 + 4 + 4 +
-                            (forces_.shifting ? sizeof(ShiftAccum) : 0) + 4 * 4 + 24;
+                            (forces_.shifting ? sizeof(ShiftAccum) : 0) + (forces_.cleaning ? 3 * 4 : 0) + 4 * 4 + 24;
     std::size_t free_b = 0, total_b = 0;
     check(cudaMemGetInfo(&free_b, &total_b), "memory info");
     const double need = double(per) * double(particles) + double(cells_.geometry().cell_count()) * 4;
@@ -322,11 +337,13 @@ class CudaBackend final : public Backend {
 
   // EOS and the force kernel on the current (sorted) state; maxima land in counters_[0..2].
   void launch_forces_only() {
-    check(cudaMemsetAsync(counters_.data(), 0, 3 * sizeof(unsigned)), "maxima reset");
+    check(cudaMemsetAsync(counters_.data(), 0, 4 * sizeof(unsigned)), "maxima reset");
     if (n_ == 0) return;
     cuda::eos_kernel<<<blocks_for(n_, 256), 256>>>(n_, rho_.data(), eos_, press_.data(), inv_rho_.data());
-    const InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
-    const InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr};
+    const InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data(),
+                              forces_.cleaning ? psi_.data() : nullptr};
+    const InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr,
+                                forces_.cleaning ? dpsi_.data() : nullptr};
     const cuda::DeviceGrid grid{cells_.geometry(), cells_.span(), cells_.cell_begin()};
     forces_.launch(forces_.terms.get(), grid, in, out, counters_.data());
     check(cudaGetLastError(), "force kernel");
@@ -347,6 +364,7 @@ class CudaBackend final : public Backend {
     kinematics(pos_, vel_, rho_);
     permute(type_, scratch_u8_, order_);
     permute(id_, scratch_u32_, order_);
+    if (forces_.cleaning) permute(psi_, scratch_f_, order_);
     if (has_bodies_) {
       permute(body_, scratch_u8_, order_);
       permute(origin_, scratch_d3_, order_);
@@ -355,6 +373,7 @@ class CudaBackend final : public Backend {
       kinematics(pos_prev_, vel_prev_, rho_prev_);
     } else if (predicted_ && !excluding) {
       kinematics(pos0_, vel0_, rho0_);
+      if (forces_.cleaning) permute(psi0_, scratch_f_, order_);
       if (advanced_) {
         permute(adv_shift_, scratch_f3_, order_);
         permute(surface_, scratch_surface_, order_);
@@ -378,6 +397,7 @@ class CudaBackend final : public Backend {
   DeviceArray<std::uint8_t> type_, body_, scratch_u8_;
   DeviceArray<std::uint32_t> id_, order_, scratch_u32_;
   DeviceArray<ShiftAccum> shift_;
+  DeviceArray<real> psi_, psi0_, dpsi_;  // divergence cleaning only
   DeviceArray<unsigned> counters_;
   DeviceArray<DampingZone> zones_;
   bool advanced_ = false;  // advanced shifting: the arrays below exist only then

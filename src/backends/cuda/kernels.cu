@@ -24,6 +24,17 @@ __global__ void corrector_kernel(std::uint32_t n, const std::uint8_t* type, cons
                      shift ? shift + i : nullptr, law, advanced ? advanced + i : nullptr, p);
 }
 
+__global__ void psi_predictor_kernel(std::uint32_t n, const std::uint8_t* type, real* psi, const real* dpsi, real dt) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) stage::psi_predictor(type[i], psi[i], dpsi[i], dt);
+}
+
+__global__ void psi_corrector_kernel(std::uint32_t n, const std::uint8_t* type, const real* psi0, real* psi,
+                                     const real* dpsi, real dt) {
+  const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) stage::psi_corrector(type[i], psi0[i], psi[i], dpsi[i], dt);
+}
+
 __global__ void verlet_kernel(std::uint32_t n, const std::uint8_t* type, Vec3d* pos, Vec3f* vel, real* rho,
                               Vec3d* pos_prev, Vec3f* vel_prev, real* rho_prev, const Vec3f* ace, const real* drho,
                               const ShiftAccum* shift, ShiftLaw law, stage::Params p, bool euler) {
