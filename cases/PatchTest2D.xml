@@ -23,7 +23,7 @@
     <parameter key="Visco" value="0.01"/>
     <parameter key="DensityDT" value="molteni"/>
     <parameter key="DensityDTvalue" value="0.1"/>
-    <parameter key="DivCleanKp" value="20"/>
+    <parameter key="DivCleanKp" value="10" comment="kappa; docs/formulation.md says why 10 rather than the seed's 20"/>
     <parameter key="TimeMax" value="1"/>
     <parameter key="TimeOut" value="0.01"/>
   </parameters>

@@ -39,6 +39,7 @@ shoal_test(test_regression_still_water regression regression/test_still_water.cp
 shoal_test(test_regression_dam_break regression regression/test_dam_break.cpp)
 shoal_test(test_regression_advanced_shifting regression regression/test_advanced_shifting.cpp)
 shoal_test(test_regression_taylor_green regression regression/test_taylor_green.cpp)
+shoal_test(test_regression_divergence_cleaning regression regression/test_divergence_cleaning.cpp)
 shoal_test_shared_run(test_regression_piston_waves regression regression/test_piston_waves.cpp)
 shoal_test(test_stability stability stability/test_stability.cpp)
 shoal_test(test_stability_slow slow stability/test_stability.cpp)

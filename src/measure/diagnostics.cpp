@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <utility>
 
 #include "neighbours/cell_list.hpp"
 #include "output/atomic_file.hpp"
 #include "shoal/physics/continuity.hpp"
+#include "shoal/physics/eos.hpp"
 #include "shoal/physics/kernels.hpp"
 
 namespace shoal {
@@ -86,6 +89,32 @@ void divergence(const Kernel& w, const SimulationSetup& s, const Particles& p, D
   d.div_u_rms = count ? std::sqrt(sum2 / double(count)) : 0.0;
 }
 
+// RMS of the pressure left after the hydrostatic part under each fluid particle's column's free surface.
+double acoustic_pressure_rms(const SimulationSetup& s, const Particles& p) {
+  const Constants& c = s.constants;
+  const TaitEos eos(c.rho0, c.gamma, c.c0);
+  const double width = c.support(), g = std::abs(c.gravity.z);
+  const auto column = [&](const Vec3d& x) {
+    return std::make_pair(long(std::floor(x.x / width)), c.dim == 3 ? long(std::floor(x.y / width)) : 0L);
+  };
+  std::map<std::pair<long, long>, double> top;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] != kFluid) continue;
+    auto it = top.emplace(column(p.pos[i]), p.pos[i].z).first;
+    it->second = std::max(it->second, p.pos[i].z);
+  }
+  double sum2 = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] != kFluid) continue;
+    const double hydro = c.rho0 * g * std::max(0.0, top[column(p.pos[i])] - p.pos[i].z);
+    const double dp = double(eos.pressure(p.rho[i])) - hydro;
+    sum2 += dp * dp;
+    ++n;
+  }
+  return n ? std::sqrt(sum2 / double(n)) : 0.0;
+}
+
 }  // namespace
 
 Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p) {
@@ -117,14 +146,15 @@ Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& set
   if (d.non_finite == 0) {
     if (setup.formulation.kernel == KernelKind::Wendland) divergence(WendlandC2(c.h, c.dim), setup, p, d);
     else divergence(CubicSpline(c.h, c.dim), setup, p, d);
+    d.acoustic_pressure_rms = acoustic_pressure_rms(setup, p);
   }
   return d;
 }
 
 const char* DiagnosticsRecorder::header() {
   return "time_s,step,fluid_particles,mass_kg,momentum_x_Ns,momentum_y_Ns,momentum_z_Ns,kinetic_energy_J,"
-         "rho_ratio_min,rho_ratio_max,mach_max,div_u_max_1_s,div_u_rms_1_s,excluded_density,excluded_position,"
-         "penetrations,non_finite\n";
+         "rho_ratio_min,rho_ratio_max,mach_max,div_u_max_1_s,div_u_rms_1_s,acoustic_pressure_rms_Pa,"
+         "excluded_density,excluded_position,penetrations,non_finite\n";
 }
 
 DiagnosticsRecorder::DiagnosticsRecorder(const CaseSpec& spec, const SimulationSetup& setup, const std::string& dir)
@@ -161,9 +191,10 @@ const Diagnostics& DiagnosticsRecorder::record(double time, long step, const Par
   s.kinetic_energy_last = d.kinetic_energy;
   if (file_) {
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%.9g,%ld,%zu,%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%zu,%zu,%zu,%zu\n",
+    std::snprintf(buf, sizeof buf, "%.9g,%ld,%zu,%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.6g,%.6g,%.6g,%zu,%zu,%zu,%zu\n",
                   d.time, d.step, d.fluid, d.mass, d.momentum.x, d.momentum.y, d.momentum.z, d.kinetic_energy,
-                  d.rho_ratio_min, d.rho_ratio_max, d.mach_max, d.div_u_max, d.div_u_rms, d.excluded_density,
+                  d.rho_ratio_min, d.rho_ratio_max, d.mach_max, d.div_u_max, d.div_u_rms, d.acoustic_pressure_rms,
+                  d.excluded_density,
                   d.excluded_position, d.penetrations, d.non_finite);
     *file_ << buf;
     file_->flush();

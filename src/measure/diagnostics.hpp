@@ -7,6 +7,11 @@
 //   Mach            max |u| / c0 over fluid particles
 //   div u           max and RMS over fluid particles of the SPH divergence
 //                   (div u)_a = -sum_b V_b u_ab . grad_a W_ab (fluid and wall neighbours, the run's kernel)
+//   acoustic p      RMS over fluid particles of P_a - P_hydro,a: the Tait pressure (without BackgroundPressure)
+//                   minus the hydrostatic pressure rho0 |g_z| (z_s - z_a) under the local free surface z_s
+//                   (the highest fluid particle in the particle's column of width 2h); without gravity, the RMS
+//                   pressure. What is left is the dynamic and the acoustic pressure: divergence cleaning
+//                   removes the latter.
 //   penetrations    fluid particles behind the first layer of a wall: in a tank's wall shell more than
 //                   dp/2 beyond the tank's inner face, inside a fixed solid box more than dp/2 from its
 //                   faces, or more than dp/2 below a slope's first layer (moving solids are not checked)
@@ -33,6 +38,7 @@ struct Diagnostics {
   double rho_ratio_min = 0, rho_ratio_max = 0;
   double mach_max = 0;
   double div_u_max = 0, div_u_rms = 0;
+  double acoustic_pressure_rms = 0;
   std::size_t excluded_density = 0, excluded_position = 0;
   std::size_t penetrations = 0, non_finite = 0;
   long first_penetration_id = -1;  // the first particle found behind a wall in this step, for messages

@@ -1,0 +1,77 @@
+// Divergence cleaning (DivCleanKp, Fourtakas et al. 2025) on the seed's cases, shipped coarse:
+// cases/PatchTest2D.xml (fluid patch impacting a floor) and cases/ImpingingJet2D.xml (jet on a plate), each
+// run with the shipped kappa = 10 and with DivCleanKp = 0, and cases/TaylorGreen2D.xml.
+// Reference: the paper's claim that cleaning removes the acoustic part of the flow, measured by the RMS over
+// fluid particles of the SPH div u (solver diagnostics), averaged (RMS) over the output steps after the first
+// acoustic transit (patch t >= 0.1 s, jet t >= 5 ms), and the RMS of the pressure left after the hydrostatic
+// part (zero gravity here: the RMS pressure).
+// Tolerances, from measurement (docs/validation.md): the paper reports a 10x reduction of div u; Shoal at
+// these resolutions measures 2.1x (patch) and 2.1x (jet), and 1.9x-2.2x over kappa = 5..20 and dp/2, so the
+// 10x is NOT reproduced (an open point of issue 6). The test guards what is measured: at least 1.8x less
+// div u and less acoustic pressure with cleaning. Taylor-Green (theory: exp(-16 pi^2 nu t)) must keep its
+// energy decay: E(t = 1) changes by less than 1 % with cleaning (measured +0.2 %; kappa = 20 changes it
+// by +1.6 %, one reason for kappa = 10).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "case/loader.hpp"
+#include "measure/diagnostics.hpp"
+#include "solver/simulation.hpp"
+
+namespace shoal {
+namespace {
+
+struct Measured {
+  double div_u = 0, acoustic = 0, energy = 0;
+  long steps = 0;
+};
+
+Measured run_case(const std::string& name, double t_from, const std::string& kappa) {
+  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/" + name, {{"DivCleanKp", kappa}}));
+  RunOptions opt;
+  opt.quiet = true;
+  opt.output_without_files = true;
+  double div2 = 0, ac2 = 0;
+  int n = 0;
+  Measured m;
+  opt.on_output = [&](double t, long, const Particles& p) {
+    const Diagnostics d = measure_diagnostics(sim.spec(), sim.setup(), p);
+    m.energy = d.kinetic_energy;
+    if (t < t_from) return;
+    div2 += d.div_u_rms * d.div_u_rms;
+    ac2 += d.acoustic_pressure_rms * d.acoustic_pressure_rms;
+    ++n;
+  };
+  const RunSummary s = sim.run(opt);
+  EXPECT_EQ(s.status, "finished") << name << ": " << s.message;
+  EXPECT_EQ(s.fluid_final, s.fluid_initial) << name;
+  EXPECT_GT(n, 10);
+  m.div_u = std::sqrt(div2 / n);
+  m.acoustic = std::sqrt(ac2 / n);
+  m.steps = s.steps;
+  return m;
+}
+
+void expect_cleaner(const std::string& name, double t_from) {
+  const Measured off = run_case(name, t_from, "0"), on = run_case(name, t_from, "10");
+  std::printf("%s: RMS div u %.4g -> %.4g 1/s (%.2fx less), acoustic pressure %.4g -> %.4g Pa, steps %ld -> %ld\n",
+              name.c_str(), off.div_u, on.div_u, off.div_u / on.div_u, off.acoustic, on.acoustic, off.steps, on.steps);
+  EXPECT_GT(off.div_u / on.div_u, 1.8) << name;
+  EXPECT_LT(on.acoustic, off.acoustic) << name;
+}
+
+TEST(DivergenceCleaning, PatchTestHasLessDivergence) { expect_cleaner("PatchTest2D.xml", 0.1); }
+TEST(DivergenceCleaning, ImpingingJetHasLessDivergence) { expect_cleaner("ImpingingJet2D.xml", 0.005); }
+
+TEST(DivergenceCleaning, TaylorGreenDecayUnchanged) {
+  const Measured off = run_case("TaylorGreen2D.xml", 0, "0"), on = run_case("TaylorGreen2D.xml", 0, "10");
+  std::printf("Taylor-Green: E(t = 1) %.6g J without cleaning, %.6g J with (%+.2f %%)\n", off.energy, on.energy,
+              100 * (on.energy / off.energy - 1));
+  EXPECT_LT(std::abs(on.energy / off.energy - 1), 0.01);
+}
+
+}  // namespace
+}  // namespace shoal
