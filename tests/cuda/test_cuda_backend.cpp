@@ -155,6 +155,25 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
   }
 }
 
+// Periodic boundaries and divergence cleaning: the Taylor-Green vortex (periodic on x and z, Lind shifting)
+// with DivCleanKp = 10, and the patch test (walls, cleaning), 100 steps on both backends. Tolerances as above,
+// relative to each case's dp, velocity scale (1 m/s in both) and rho0 (1 and 1000 kg/m^3).
+TEST(CudaBackend, PeriodicAndDivergenceCleaningMatchCpu) {
+  SKIP_WITHOUT_GPU();
+  for (const auto& c : std::vector<std::pair<std::string, double>>{{"TaylorGreen2D.xml", 1.0}, {"PatchTest2D.xml", 1000.0}}) {
+    const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/" + c.first;
+    const CaseSpec spec = load_case(file, {});
+    const double dp = spec.params.number("dp");
+    const Differences d = max_differences(run_steps(file, {{"DivCleanKp", "10"}, {"backend", "cpu"}}, 100),
+                                          run_steps(file, {{"DivCleanKp", "10"}, {"backend", "cuda"}}, 100));
+    std::printf("%s with cleaning, 100 steps: max |CPU - GPU|: position %.3g m, velocity %.3g m/s, density %.3g kg/m^3\n",
+                c.first.c_str(), d.pos, d.vel, d.rho);
+    EXPECT_LT(d.pos, 1e-4 * dp) << c.first;
+    EXPECT_LT(d.vel, 1e-4) << c.first;
+    EXPECT_LT(d.rho, 1e-6 * c.second) << c.first;
+  }
+}
+
 // Position precision far from the origin: the dam break moved 20 m along x (a 20 m flume) gives the same
 // motion relative to its tank. Positions are double on the device and pair differences are taken in double
 // before rounding to float, so the expected difference is double round-off (1e-14 m); the bound 1e-6 dp is

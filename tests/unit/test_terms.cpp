@@ -273,6 +273,45 @@ TEST(DivergenceCleaning, ConservesMomentumAndExchangesEnergyExactly) {
   EXPECT_LT(std::abs(exchange), 1e-5 * exchange_scale);
 }
 
+// With walls (the lowest three rows fixed, at rest, no psi): the flow-psi exchange stays exact over the fluid
+// particles, because the wall momentum term is the adjoint of the walls' part of div u (psi_b = 0 for a wall).
+// DualSPHysics' mirror psi_b = psi_a would leave m_w psi_a/rho_a u_a . grad W per wall pair: measured here as
+// a residual of 3e-3 of the sum of magnitudes on this patch (the adjoint form: 1e-9), far above the bound.
+TEST(DivergenceCleaning, WallsKeepTheExchangeExact) {
+  const int dim = 2;
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * dp * dp, c0 = 20;
+  Patch p = make_patch(30, dp, dim, 0.25, 13, h);
+  std::vector<Vec3d> pos = p.pos;
+  std::vector<std::uint8_t> types(pos.size(), kFluid);
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (pos[i].z < 3 * dp) types[i] = kFixedBound;
+  p.place(pos, types);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const bool fluid = p.type[i] == kFluid;
+    p.vel[i] = fluid ? Vec3f(real(u(rng)), 0, real(u(rng))) : Vec3f();
+    p.rho[i] = real(rho0 * (1 + 0.02 * u(rng)));
+    p.psi[i] = fluid ? real(50 * u(rng)) : real(0);
+  }
+  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, DivergenceCleaning> t;
+  t.kernel = WendlandC2(h, dim);
+  t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
+  t.mass_fluid = t.mass_bound = real(mass);
+  t.two_d = true;
+  t.cleaning.c0sq = real(c0 * c0); t.cleaning.kappa = 20; t.cleaning.inv_h = real(1 / h);
+  compute_forces(t, p.cells, p.in(), p.out());
+  double exchange = 0, exchange_scale = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    if (p.type[i] != kFluid) continue;
+    const double kin = mass * dot(Vec3d(p.vel[i]), Vec3d(p.ace[i]));
+    const double pot = mass * p.psi[i] * p.dpsi[i] / (c0 * c0);
+    exchange += kin + pot;
+    exchange_scale += std::abs(kin) + std::abs(pot);
+  }
+  EXPECT_LT(std::abs(exchange), 1e-5 * exchange_scale);
+}
+
 // The psi equation: with P > 0 the damping is psi c_a / h, c_a = kappa sqrt(P/rho) (Fourtakas et al. 2025);
 // with P <= 0 there is none; and it is the continuity sum times c0^2 otherwise.
 TEST(DivergenceCleaning, RateIsMinusCSquaredDivUMinusPsiOverTau) {

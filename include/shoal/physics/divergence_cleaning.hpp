@@ -17,8 +17,12 @@
 // term by term, so cleaning can only remove energy, through -psi/tau. For rho_a = rho_b it is the
 // sum form -sum_b (psi_a + psi_b) V_b grad W of DualSPHysics 5.4 (whose CPU code multiplies by rho_b
 // where its GPU code divides: a bug). A difference form sum_b (psi_b - psi_a) V_b grad W would be exact for
-// linear psi but conserves neither momentum nor E. Wall neighbours take psi_b = psi_a (a mirror: no psi
-// flux through a wall) and have no psi of their own.
+// linear psi but conserves neither momentum nor E.
+// Walls have no psi. Their velocity enters (div u)_a as in continuity, and the adjoint of that wall part is
+// the momentum term -m_w (psi_a / rho_w) grad W, i.e. psi_b = 0 for a wall neighbour: E stays exact with
+// walls too. DualSPHysics instead mirrors psi_b = psi_a at walls, which doubles the wall force against the
+// wall's psi flux; measured in Shoal, that mirror drives still water in a tank to max |u|/c0 = 0.10 with 20
+// particles through the walls in 8 s (tests/stability, docs/formulation.md), the adjoint form stays at rest.
 // Time step: dt <= CFL h / max_a c_a (the damping rate must be resolved). Integration: psi like rho in the
 // Symplectic scheme, predictor psi^{n+1/2} = psi^n + dt/2 rhs^n, corrector psi^{n+1} = psi^n + dt rhs^{n+1/2}
 // (DualSPHysics' CPU code uses dt/2 in the corrector: a bug, the step would advance psi by half).
@@ -42,7 +46,7 @@ struct DivergenceCleaning {
   // Pair acceleration of fluid particle a: -m_b (psi_a / rho_b + psi_b / rho_a) grad_a W_ab.
   SHOAL_HD Vec3f pair(real psi_a, real psi_b, real mass_b, real inv_rho_a, real inv_rho_b, const Vec3f& grad_w,
                       bool wall_b) const {
-    const real psi_other = wall_b ? psi_a : psi_b;
+    const real psi_other = wall_b ? real(0) : psi_b;
     return grad_w * (-mass_b * (psi_a * inv_rho_b + psi_other * inv_rho_a));
   }
   // c_a = kappa sqrt(max(P_a, 0) / rho_a).
