@@ -4,8 +4,8 @@
      gravity. Its front touches the plate at t = 0, so t is the time after impact; the impact pressure
      rho0 c0 V rings through the jet as acoustic waves while the jet turns into two wall jets.
      c0 = 50 m/s = 10 V (Mach 0.1). The seed shows pressure and div u at t = 0.002 s and 0.015 s.
-     Default dp = 0.005 (D/dx = 20, 2,000 fluid particles); the paper's D/dx = 60 is --set dp=0.0016666666667.
-     Compare --set DivCleanKp=0 (off) with the default DivCleanKp=10. -->
+     Default dp = 0.005 (D/dx = 20, 2,000 fluid particles); the paper's D/dx = 60 is option set dp=0.0016666666667.
+     Compare option set DivCleanKp=0 (off) with the default DivCleanKp=10. -->
 <case name="ImpingingJet2D" dim="2">
   <parameters>
     <parameter key="dp" value="0.005"/>

@@ -6,7 +6,7 @@
      (period ~ 4 H / c0 = 0.2 s) while the patch spreads along the floor. c0 = 20 m/s gives the paper's
      Mach number U/c0 = 0.05. Look at the pressure at t = 0.15, 0.75 and 1 s.
      Default dp = 0.04 (L/dx = 50, 1,250 fluid particles) so that it runs in seconds; the paper's L/dx = 200 is
-     --set dp=0.01 (20,000 particles). Compare --set DivCleanKp=0 (off) with the default DivCleanKp=20. -->
+     option set dp=0.01 (20,000 particles). Compare option set DivCleanKp=0 (off) with the default DivCleanKp=10. -->
 <case name="PatchTest2D" dim="2">
   <parameters>
     <parameter key="dp" value="0.04"/>

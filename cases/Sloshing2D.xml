@@ -5,7 +5,7 @@
      waves at the walls grow to run-ups of several times the amplitude). Gauges: the free surface 5 cm from
      each wall (elevation) and the pressure at the left wall 0.1 m above the floor.
      Default dp = 0.02 (1,250 fluid particles; about a minute on 2 cores); dp = 0.01 gives 5,000.
-     One of the seed's four divergence-cleaning cases: compare --set DivCleanKp=10 with the default (off). -->
+     One of the seed's four divergence-cleaning cases: compare option set DivCleanKp=10 with the default (off). -->
 <case name="Sloshing2D" dim="2">
   <parameters>
     <parameter key="dp" value="0.02"/>

@@ -4,7 +4,7 @@
      periodic on both axes, U = 1, rho0 = 1, nu = U L / Re = 0.01, c0 = 10 U (Mach 0.1), no gravity.
      u = -U cos(2 pi x) sin(2 pi z), w = U sin(2 pi x) cos(2 pi z); density from the exact pressure.
      Exact decay: |u|max = exp(-8 pi^2 nu t), kinetic energy E/E0 = exp(-16 pi^2 nu t) (0.2062 at t = 1).
-     Default dp = 0.02 (50 x 50 = 2,500 particles, nx = 50 as PySPH), h/dp = 1.5; --set dp=0.01 for nx = 100.
+     Default dp = 0.02 (50 x 50 = 2,500 particles, nx = 50 as PySPH), h/dp = 1.5; option set dp=0.01 for nx = 100.
      Shifting: Lind's form (dx = A h^2 grad C, A = -0.5) with walls counted (there are none). Without it the
      lattice tears at the four hyperbolic stagnation points and the energy decays 4x too fast by t = 1
      (docs/validation.md); Skillen's form (A h |u| dt) is weakest exactly there, where |u| = 0. -->

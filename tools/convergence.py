@@ -127,7 +127,56 @@ def dam_break_metrics(run_dir, shift=0.2):
     return {"front_error_max": float(np.max(np.abs(d))), "front_error_rms": float(np.sqrt(np.mean(d ** 2)))}
 
 
+def taylor_green_metrics(run_dir, case_path):
+    """Kinetic-energy decay error at the last output against exp(-16 pi^2 nu t / L^2) (U = L = 1 field of the
+    case's fluid box; ../shared/validation/theory/taylor_green_vortex.md) and the velocity L2 error against
+    the analytical field u = -U e^{bt} cos(kx) sin(kz), w = U e^{bt} sin(kx) cos(kz), b = -8 pi^2 nu / L^2."""
+    import xml.etree.ElementTree as ET
+    fluid = ET.parse(case_path).getroot().find("geometry/fluid")
+    lo = [float(v) for v in fluid.get("min").split()]
+    hi = [float(v) for v in fluid.get("max").split()]
+    x0, z0 = lo[0], lo[-1]
+    length = hi[0] - lo[0]
+    amp = float(fluid.get("amplitude"))
+    nu = so.run_info(run_dir)["formulation"]["visco"]
+    frames = so.frames(run_dir)
+    t, path = frames[-1]
+    first, last = so.read_frame(frames[0][1]), so.read_frame(path)
+    e0 = 0.5 * np.sum(np.sum(first["velocity"] ** 2, axis=1))
+    e = 0.5 * np.sum(np.sum(last["velocity"] ** 2, axis=1))
+    k = 2 * math.pi / length
+    decay = math.exp(-8 * math.pi ** 2 * nu * t / length ** 2)
+    x, z = last["position"][:, 0] - x0, last["position"][:, 2] - z0
+    u = -amp * decay * np.cos(k * x) * np.sin(k * z)
+    w = amp * decay * np.sin(k * x) * np.cos(k * z)
+    err = np.sqrt(np.mean((last["velocity"][:, 0] - u) ** 2 + (last["velocity"][:, 2] - w) ** 2))
+    return {"t_end": float(t), "energy_decay_error": float((e / e0) / decay ** 2 - 1),
+            "velocity_l2_error": float(err / (amp * decay))}
+
+
+def divergence_metrics(run_dir):
+    """RMS over output steps (after the first tenth of the run) of the solver's RMS div u and acoustic pressure
+    (diagnostics.csv): what divergence cleaning changes."""
+    path = os.path.join(run_dir, "diagnostics.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows or "acoustic_pressure_rms_Pa" not in rows[0]:
+        return {}
+    t_end = float(rows[-1]["time_s"])
+    late = [r for r in rows if float(r["time_s"]) >= 0.1 * t_end] or rows
+    rms = lambda key: math.sqrt(sum(float(r[key]) ** 2 for r in late) / len(late))  # noqa: E731
+    return {"div_u_rms": rms("div_u_rms_1_s"), "acoustic_pressure_rms": rms("acoustic_pressure_rms_Pa")}
+
+
 def metrics(run_dir, case_path):
+    out = divergence_metrics(run_dir)
+    out.update(case_metrics(run_dir, case_path))
+    return out
+
+
+def case_metrics(run_dir, case_path):
     import xml.etree.ElementTree as ET
     root = ET.parse(case_path).getroot()
     if root.find("motions/piston") is not None:
@@ -137,6 +186,9 @@ def metrics(run_dir, case_path):
         return dam_break_metrics(run_dir)
     if "stillwater" in name:
         return still_water_metrics(run_dir)
+    fluid = root.find("geometry/fluid")
+    if fluid is not None and fluid.get("field") == "taylorgreen":
+        return taylor_green_metrics(run_dir, case_path)
     return {}
 
 

@@ -98,3 +98,21 @@ def test_two_point_batch_resumes_and_reports(tmp_path):
     text = open(page).read()
     assert "fitted order in dp" in text and "base_dp0.04" in text
     assert os.path.exists(str(tmp_path / "img" / "accuracy_cost_0.png"))
+
+
+def test_taylor_green_metrics_vanish_on_the_initial_field(tmp_path):
+    """The shipped Taylor-Green case (20 x 20 particles) after its first steps (t = 7.5e-3 s): the metrics
+    compare the particles with the same analytical field the solver starts from, so both errors are the
+    SPH discretisation error of a few steps (measured 3e-3); a wrong sign, phase or period would be O(1)."""
+    case = os.path.join(ROOT, "cases", "TaylorGreen2D.xml")
+    out = str(tmp_path / "tg")
+    args = [case, "--dp", "0.05", "--formulations", "case", "divclean", "--set", "TimeMax=0.001",
+            "--set", "TimeOut=0.001", "--threads", "1", "--shoal", shoal_binary(), "-o", out]
+    assert convergence.main(args) == 0
+    with open(os.path.join(out, "results.json")) as f:
+        runs = json.load(f)["runs"]
+    assert len(runs) == 2
+    for r in runs:
+        assert abs(r["energy_decay_error"]) < 1e-2, r
+        assert r["velocity_l2_error"] < 1e-2, r
+        assert r["div_u_rms"] >= 0 and r["acoustic_pressure_rms"] > 0
