@@ -147,3 +147,63 @@ TEST(Loader, EnumsAcceptNumbersAndNames) {
 
 }  // namespace
 }  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// A periodic box of fluid (the Taylor-Green layout) with the given domain attributes and fluid element.
+std::string periodic_case(const std::string& domain_attrs, const std::string& fluid = "<fluid min=\"0 0\" max=\"1 1\"/>",
+                          const std::string& extra = "", const std::string& dp = "0.02") {
+  return "<case dim=\"2\"><parameters><parameter key=\"dp\" value=\"" + dp +
+         "\"/><parameter key=\"Visco\" value=\"0.01\"/>"
+         "<parameter key=\"speedsound\" value=\"10\"/><parameter key=\"gravity\" value=\"0 0 0\"/>"
+         "<parameter key=\"rho0\" value=\"1\"/><parameter key=\"RhopOutMin\" value=\"0.5\"/>"
+         "<parameter key=\"RhopOutMax\" value=\"1.5\"/>"
+         "<parameter key=\"TimeMax\" value=\"1\"/><parameter key=\"TimeOut\" value=\"0.1\"/></parameters>"
+         "<geometry><domain min=\"0 0\" max=\"1 1\" " + domain_attrs + "/>" + fluid + extra + "</geometry></case>";
+}
+
+TEST(Loader, PeriodicDomainLoads) {
+  EXPECT_EQ(error_of(periodic_case("periodic=\"x z\"")), "");
+  EXPECT_EQ(error_of(periodic_case("periodic=\"x\"",
+                                   "<fluid min=\"0 0\" max=\"1 1\" field=\"taylorgreen\" amplitude=\"1\"/>")), "");
+}
+
+TEST(Loader, PeriodicMistakesAreNamed) {
+  std::string e = error_of(periodic_case("periodic=\"y\""));
+  EXPECT_NE(e.find("cannot be periodic along y"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x w\""));
+  EXPECT_NE(e.find("'w' is not an axis"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x x\""));
+  EXPECT_NE(e.find("given twice"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x\"", "<fluid min=\"0 0\" max=\"1 1\"/>",
+                             "<tank min=\"0 0\" max=\"1 1\" layers=\"3\"/>"));
+  EXPECT_NE(e.find("bad.xml:1: <tank>: a <tank> draws walls across the periodic axes"), std::string::npos) << e;
+  EXPECT_NE(e.find("<solid> boxes"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x z\""), {{"dp", "0.03"}});  // 1 m is not a whole number of 0.03 m
+  EXPECT_NE(e.find("not a whole number of dp"), std::string::npos) << e;
+  EXPECT_NE(e.find("make the domain length along x a multiple of dp"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x z\""), {{"dp", "0.1"}, {"hdp", "2"}});  // support 0.4: 1 m < 3 supports
+  EXPECT_NE(e.find("shorter than 3 kernel supports"), std::string::npos) << e;
+}
+
+TEST(Loader, TaylorGreenFieldMistakesAreNamed) {
+  std::string e = error_of(periodic_case("periodic=\"x z\"", "<fluid min=\"0 0\" max=\"1 1\" field=\"taylorgreen\"/>"));
+  EXPECT_NE(e.find("missing attribute 'amplitude'"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x z\"", "<fluid min=\"0 0\" max=\"1 1\" field=\"vortex\"/>"));
+  EXPECT_NE(e.find("'vortex' is not a field"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x z\"",
+                             "<fluid min=\"0 0\" max=\"1 1\" field=\"taylorgreen\" amplitude=\"1\" velocity=\"1 0\"/>"));
+  EXPECT_NE(e.find("not both"), std::string::npos) << e;
+  e = error_of(periodic_case("periodic=\"x z\"", "<fluid min=\"0 0\" max=\"1 1\" amplitude=\"1\"/>"));
+  EXPECT_NE(e.find("belongs to field"), std::string::npos) << e;
+}
+
+TEST(Loader, DivergenceCleaningNeedsSymplectic) {
+  const std::string e = error_of(kGood, {{"DivCleanKp", "10"}, {"StepAlgorithm", "verlet"}});
+  EXPECT_NE(e.find("parameter 'DivCleanKp': divergence cleaning needs the Symplectic scheme"), std::string::npos) << e;
+  EXPECT_NE(e.find("set StepAlgorithm=symplectic"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace shoal
