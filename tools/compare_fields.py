@@ -56,7 +56,7 @@ def main(argv=None):
             ax = axes[r][c]
             sc = ax.scatter(pos[:, 0], pos[:, 2], c=val, s=2, vmin=lo, vmax=hi, cmap="viridis", linewidths=0)
             ax.set_aspect("equal")
-            ax.set_title(f"{label}, t = {tt:.2f} s", fontsize=9)
+            ax.set_title(f"{label}, t = {tt:.3g} s", fontsize=9)
             if args.xlim:
                 ax.set_xlim(*args.xlim)
             if args.zlim:
