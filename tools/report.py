@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-METRICS = ["H_error", "front_error_rms", "hydrostatic_error", "ke_error", "velocity_l2_error"]
+METRICS = ["H_error", "front_error_rms", "hydrostatic_error", "ke_error", "velocity_l2_error", "energy_decay_error"]
 
 
 def load(dirs):
@@ -96,8 +96,10 @@ def section(b, metric, img_dir, page_dir, index):
             for a, c in zip(rs[:-1], rs[1:]):
                 hc = halving_cost(a[metric], a["wall_s"], c[metric], c["wall_s"])
                 ef = abs(a[metric]) / abs(c[metric]) if c[metric] else float("inf")
+                # Below a 1.2x gain the extrapolation to a halving is meaningless (it diverges as the gain -> 1).
+                verdict = "no gain" if not hc else ("too little gain to extrapolate" if ef < 1.2 else "%.1f× the time" % hc)
                 lines.append(f"| {f} | {o} | dp {a['dp']:g} → {c['dp']:g} | {c['wall_s'] / a['wall_s']:.2f}× | "
-                             f"{ef:.2f}× | {('%.1f× the time' % hc) if hc else 'no gain'} |")
+                             f"{ef:.2f}× | {verdict} |")
         lines.append("")
         ref = next((f for f in ("base", "std") if f in forms), forms[0])
         base = {r["dp"]: r for r in runs if r["formulation"] == ref}
