@@ -95,6 +95,7 @@ void terms() {
       {"Kernel=cubic", {{"DensityDT", "none"}, {"Kernel", "cubic"}}},
       {"StepAlgorithm=symplectic", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}}},
       {"Shifting=nofixed", {{"DensityDT", "none"}, {"Shifting", "nofixed"}}},
+      {"symplectic + DivCleanKp=10", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}, {"DivCleanKp", "10"}}},
   };
   interaction_time(variants[0].second, 100);  // warm-up: threads, page faults, clocks
   std::vector<double> best(variants.size(), 1e30);
