@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "shoal/core/error.hpp"
+#include "shoal/physics/eos.hpp"
 
 namespace shoal {
 
@@ -18,7 +19,7 @@ TaylorGreenState taylor_green_state(const FluidSpec& f, const Constants& c, cons
   TaylorGreenState s;
   s.velocity = Vec3d(-u * std::cos(kx * x) * std::sin(kz * z), 0, u * std::sin(kx * x) * std::cos(kz * z));
   s.pressure = -0.25 * c.rho0 * u * u * (std::cos(2 * kx * x) + std::cos(2 * kz * z));
-  s.rho = c.rho0 * std::pow(1.0 + s.pressure / c.b, 1.0 / c.gamma);
+  s.rho = TaitEos(c.rho0, c.gamma, c.c0).density(s.pressure);
   return s;
 }
 

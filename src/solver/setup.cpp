@@ -40,10 +40,10 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   if (spec.dim == 2 && c.gravity.y != 0) fail("gravity", "a 2D case (x-z plane) cannot have gravity along y");
   c.hydrostatic_init = p.integer("rhopgradient") == 2;
   const BoxSpec& dom = spec.geometry.domain;
+  const auto at = [](auto& v, int axis) -> auto& { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; };
   for (int axis = 0; axis < 3; ++axis) {
     if (!spec.geometry.periodic[axis]) continue;
-    const double lo = axis == 0 ? dom.min.x : axis == 1 ? dom.min.y : dom.min.z;
-    const double len = (axis == 0 ? dom.max.x : axis == 1 ? dom.max.y : dom.max.z) - lo;
+    const double lo = at(dom.min, axis), len = at(dom.max, axis) - lo;
     const double cells = len / c.dp;
     const char* name = axis == 0 ? "x" : axis == 1 ? "y" : "z";
     // The lattice is seamless across the periodic side only if the period holds a whole number of dp.
@@ -57,8 +57,8 @@ SimulationSetup make_setup(const CaseSpec& spec) {
                       std::string("the periodic length along ") + name + " is shorter than 3 kernel supports (" +
                           std::to_string(6 * c.h) + " m)",
                       "enlarge the domain or decrease dp");
-    (axis == 0 ? c.periodic.lo.x : axis == 1 ? c.periodic.lo.y : c.periodic.lo.z) = lo;
-    (axis == 0 ? c.periodic.len.x : axis == 1 ? c.periodic.len.y : c.periodic.len.z) = len;
+    at(c.periodic.lo, axis) = lo;
+    at(c.periodic.len, axis) = len;
   }
 
   double top = -1e300, bottom = 1e300;

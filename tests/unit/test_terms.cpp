@@ -233,60 +233,34 @@ TEST(Integrators, SymplecticDensityIsExponentialToSecondOrder) {
 namespace shoal {
 namespace {
 
-// Divergence cleaning (shoal/physics/divergence_cleaning.hpp) on a jittered patch with random velocities,
-// densities and psi, nothing else acting (P = 0, no viscosity): the pair force is antisymmetric, so
-// sum_a m_a a_a = 0; and the coupling exchanges energy exactly between the flow and psi,
-// sum_a m_a u_a . a_a + sum_a m_a psi_a (d psi_a/dt) / c0^2 = 0. Both hold to float round-off of the sums
-// (relative 1e-5 of the sum of magnitudes; the pair terms are float).
-TEST(DivergenceCleaning, ConservesMomentumAndExchangesEnergyExactly) {
-  const int dim = 2;
-  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * dp * dp, c0 = 20;
-  Patch p = make_patch(30, dp, dim, 0.25, 11, h);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    p.vel[i] = Vec3f(real(u(rng)), 0, real(u(rng)));
-    p.rho[i] = real(rho0 * (1 + 0.02 * u(rng)));
-    p.psi[i] = real(50 * u(rng));
-  }
+// Divergence cleaning alone on patch p (P = 0, no viscosity; psi, u, rho as set): runs the force loop and
+// sums over the fluid particles the flow-psi exchange  m u . a + m psi (d psi/dt) / c0^2  and its magnitude.
+struct Exchange {
+  double residual = 0, scale = 0;
+};
+
+Exchange cleaning_exchange(Patch& p, double h, double mass, double c0) {
   ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, DivergenceCleaning> t;
-  t.kernel = WendlandC2(h, dim);
+  t.kernel = WendlandC2(h, 2);
   t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
   t.mass_fluid = t.mass_bound = real(mass);
   t.two_d = true;
   t.cleaning.c0sq = real(c0 * c0); t.cleaning.kappa = 20; t.cleaning.inv_h = real(1 / h);
   compute_forces(t, p.cells, p.in(), p.out());
-  Vec3d momentum, scale;
-  double exchange = 0, exchange_scale = 0;
+  Exchange e;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    const Vec3d f = Vec3d(p.ace[i]) * mass;
-    momentum += f;
-    scale += Vec3d(std::abs(f.x), 0, std::abs(f.z));
+    if (p.type[i] != kFluid) continue;
     const double kin = mass * dot(Vec3d(p.vel[i]), Vec3d(p.ace[i]));
     const double pot = mass * p.psi[i] * p.dpsi[i] / (c0 * c0);
-    exchange += kin + pot;
-    exchange_scale += std::abs(kin) + std::abs(pot);
+    e.residual += kin + pot;
+    e.scale += std::abs(kin) + std::abs(pot);
   }
-  EXPECT_LT(std::abs(momentum.x), 1e-5 * scale.x);
-  EXPECT_LT(std::abs(momentum.z), 1e-5 * scale.z);
-  EXPECT_GT(exchange_scale, 0);
-  EXPECT_LT(std::abs(exchange), 1e-5 * exchange_scale);
+  return e;
 }
 
-// With walls (the lowest three rows fixed, at rest, no psi): the flow-psi exchange stays exact over the fluid
-// particles, because the wall momentum term is the adjoint of the walls' part of div u (psi_b = 0 for a wall).
-// DualSPHysics' mirror psi_b = psi_a would leave m_w psi_a/rho_a u_a . grad W per wall pair: measured here as
-// a residual of 3e-3 of the sum of magnitudes on this patch (the adjoint form: 1e-9), far above the bound.
-TEST(DivergenceCleaning, WallsKeepTheExchangeExact) {
-  const int dim = 2;
-  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * dp * dp, c0 = 20;
-  Patch p = make_patch(30, dp, dim, 0.25, 13, h);
-  std::vector<Vec3d> pos = p.pos;
-  std::vector<std::uint8_t> types(pos.size(), kFluid);
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    if (pos[i].z < 3 * dp) types[i] = kFixedBound;
-  p.place(pos, types);
-  std::mt19937 rng(9);
+// Random velocities, densities (2 %) and psi on the fluid particles of p; walls at rest with psi = 0.
+void randomise_for_cleaning(Patch& p, double rho0, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     const bool fluid = p.type[i] == kFluid;
@@ -294,22 +268,46 @@ TEST(DivergenceCleaning, WallsKeepTheExchangeExact) {
     p.rho[i] = real(rho0 * (1 + 0.02 * u(rng)));
     p.psi[i] = fluid ? real(50 * u(rng)) : real(0);
   }
-  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, DivergenceCleaning> t;
-  t.kernel = WendlandC2(h, dim);
-  t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
-  t.mass_fluid = t.mass_bound = real(mass);
-  t.two_d = true;
-  t.cleaning.c0sq = real(c0 * c0); t.cleaning.kappa = 20; t.cleaning.inv_h = real(1 / h);
-  compute_forces(t, p.cells, p.in(), p.out());
-  double exchange = 0, exchange_scale = 0;
+}
+
+// Divergence cleaning (shoal/physics/divergence_cleaning.hpp) on a jittered patch with random velocities,
+// densities and psi, nothing else acting (P = 0, no viscosity): the pair force is antisymmetric, so
+// sum_a m_a a_a = 0; and the coupling exchanges energy exactly between the flow and psi,
+// sum_a m_a u_a . a_a + sum_a m_a psi_a (d psi_a/dt) / c0^2 = 0. Both hold to float round-off of the sums
+// (relative 1e-5 of the sum of magnitudes; the pair terms are float).
+TEST(DivergenceCleaning, ConservesMomentumAndExchangesEnergyExactly) {
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * dp * dp, c0 = 20;
+  Patch p = make_patch(30, dp, 2, 0.25, 11, h);
+  randomise_for_cleaning(p, rho0, 5);
+  const Exchange e = cleaning_exchange(p, h, mass, c0);
+  Vec3d momentum, scale;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    if (p.type[i] != kFluid) continue;
-    const double kin = mass * dot(Vec3d(p.vel[i]), Vec3d(p.ace[i]));
-    const double pot = mass * p.psi[i] * p.dpsi[i] / (c0 * c0);
-    exchange += kin + pot;
-    exchange_scale += std::abs(kin) + std::abs(pot);
+    const Vec3d f = Vec3d(p.ace[i]) * mass;
+    momentum += f;
+    scale += Vec3d(std::abs(f.x), 0, std::abs(f.z));
   }
-  EXPECT_LT(std::abs(exchange), 1e-5 * exchange_scale);
+  EXPECT_LT(std::abs(momentum.x), 1e-5 * scale.x);
+  EXPECT_LT(std::abs(momentum.z), 1e-5 * scale.z);
+  EXPECT_GT(e.scale, 0);
+  EXPECT_LT(std::abs(e.residual), 1e-5 * e.scale);
+}
+
+// With walls (the lowest three rows fixed, at rest, no psi): the flow-psi exchange stays exact over the fluid
+// particles, because the wall momentum term is the adjoint of the walls' part of div u (psi_b = 0 for a wall).
+// DualSPHysics' mirror psi_b = psi_a would leave m_w psi_a/rho_a u_a . grad W per wall pair: measured here as
+// a residual of 3e-3 of the sum of magnitudes on this patch (the adjoint form: 1e-9), far above the bound.
+TEST(DivergenceCleaning, WallsKeepTheExchangeExact) {
+  const double dp = 0.01, h = 1.5 * dp, rho0 = 1000, mass = rho0 * dp * dp, c0 = 20;
+  Patch p = make_patch(30, dp, 2, 0.25, 13, h);
+  std::vector<Vec3d> pos = p.pos;
+  std::vector<std::uint8_t> types(pos.size(), kFluid);
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    if (pos[i].z < 3 * dp) types[i] = kFixedBound;
+  p.place(pos, types);
+  randomise_for_cleaning(p, rho0, 9);
+  const Exchange e = cleaning_exchange(p, h, mass, c0);
+  EXPECT_GT(e.scale, 0);
+  EXPECT_LT(std::abs(e.residual), 1e-5 * e.scale);
 }
 
 // The psi equation: with P > 0 the damping is psi c_a / h, c_a = kappa sqrt(P/rho) (Fourtakas et al. 2025);

@@ -5,6 +5,8 @@
 #pragma once
 #include <cstdint>
 
+#include "backends/common/particle_view.hpp"
+#include "neighbours/grid_geometry.hpp"
 #include "shoal/physics/continuity.hpp"
 #include "shoal/physics/density_diffusion.hpp"
 #include "shoal/physics/divergence_cleaning.hpp"
@@ -133,6 +135,30 @@ SHOAL_HD inline PairResult finish(const Terms& t, const PairSide& a, const PairS
     }
   }
   return out;
+}
+
+// The whole interaction of particle a, the loop body of both backends: its neighbour rows from the cell
+// list (begin[c]..begin[c+1] the particles of cell c), each seen from a's image across a periodic side, summed
+// and finished; the result is stored in out[a].
+template <class Terms>
+SHOAL_HD inline PairResult interact_particle(const Terms& t, const GridGeometry& geo, int span, const std::uint32_t* begin,
+                                             const InteractionInput& in, const InteractionOutput& out, std::uint32_t a) {
+  const PairSide side = make_side(t, in.pos[a], in.vel[a], in.rho[a], in.press[a], in.inv_rho[a], in.type[a],
+                                  psi_of<Terms>(in, a));
+  PairSums sums;
+  for_each_neighbour_row(geo, span, begin, side.pos, [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
+    PairSide here = side;  // a's image across a periodic side (shift is zero elsewhere)
+    here.pos += shift;
+    for (std::uint32_t b = first; b < last; ++b)
+      add_neighbour(t, here, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b],
+                    psi_of<Terms>(in, b));
+  });
+  const PairResult r = finish(t, side, sums);
+  out.ace[a] = r.ace;
+  out.drho[a] = r.drho;
+  if constexpr (Terms::ShiftingType::active) out.shift[a] = r.shift;
+  if constexpr (Terms::CleaningType::active) out.dpsi[a] = r.dpsi;
+  return r;
 }
 
 }  // namespace shoal

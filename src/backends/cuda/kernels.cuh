@@ -34,24 +34,7 @@ __global__ void __launch_bounds__(kThreads) forces_kernel(Terms t, DeviceGrid gr
                                                           InteractionOutput out, unsigned* maxima) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   PairResult r;
-  if (a < in.n) {
-    const PairSide side = make_side(t, in.pos[a], in.vel[a], in.rho[a], in.press[a], in.inv_rho[a], in.type[a],
-                                    psi_of<Terms>(in, a));
-    PairSums sums;
-    for_each_neighbour_row(grid.geo, grid.span, grid.begin, side.pos,
-                           [&](std::uint32_t first, std::uint32_t last, const Vec3d& shift) {
-      PairSide here = side;  // a's image across a periodic side (shift is zero elsewhere)
-      here.pos += shift;
-      for (std::uint32_t b = first; b < last; ++b)
-        add_neighbour(t, here, sums, in.pos[b], in.vel[b], in.rho[b], in.press[b], in.inv_rho[b], in.type[b],
-                      psi_of<Terms>(in, b));
-    });
-    r = finish(t, side, sums);
-    out.ace[a] = r.ace;
-    out.drho[a] = r.drho;
-    if constexpr (Terms::ShiftingType::active) out.shift[a] = r.shift;
-    if constexpr (Terms::CleaningType::active) out.dpsi[a] = r.dpsi;
-  }
+  if (a < in.n) r = interact_particle(t, grid.geo, grid.span, grid.begin, in, out, a);
   warp_max_to(maxima + 0, r.ace_norm);
   warp_max_to(maxima + 1, r.vel_norm);
   warp_max_to(maxima + 2, r.visc_dt);
