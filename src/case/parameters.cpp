@@ -68,6 +68,11 @@ std::vector<ParamDef> build_table() {
        "1: write the free-surface type (0 interior, 1 near, 2 surface, 3 isolated) and normal of advanced shifting "
        "to the particle output.", {}},
       {"ShiftAdvCoef", P::Real, "-0.01", -1, 0, "-", "A of advanced shifting: dx = A h min(h, d_fs) s (negative).", {}},
+      {"ShiftAdvALE", P::Int, "0", 0, 1, "-",
+       "1: ALE corrective terms of advanced shifting in continuity and momentum (Antuono et al. 2021).", {}},
+      {"ShiftAdvNCPress", P::Int, "0", 0, 1, "-",
+       "1: non-conservative (first-order consistent) pressure gradient for interior particles (Michel et al. 2023); "
+       "needs Shifting=advanced and ShiftAdvALE=1.", {}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},
       {"TimeOut", P::Real, "", 1e-7, 1e7, "s", "Interval between particle outputs.", {}},
@@ -152,8 +157,6 @@ std::string suggest_key(const std::string& key, const std::vector<std::string>& 
 
 std::string unsupported_reason(const std::string& key) {
   static const std::map<std::string, std::string> planned = {
-      {"ShiftAdvALE", "ALE terms are not implemented yet"},
-      {"ShiftAdvNCPress", "non-conservative pressure is not implemented yet"},
       {"Boundary", "only DBC walls exist (mDBC is not implemented); remove the key"},
       {"SlipMode", "only DBC walls exist (mDBC is not implemented); remove the key"},
       {"RigidAlgorithm", "floating bodies are not implemented"},

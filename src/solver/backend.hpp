@@ -49,7 +49,13 @@ class Backend {
   virtual std::size_t size() const = 0;
   virtual std::size_t memory_bytes() const = 0;
 
-  // Neighbour list, equation of state and force interaction at the current state.
+  // Symplectic: the step about to be taken (the ALE terms turn advanced shifting's displacement into a
+  // velocity with it). Called before the step's first interaction.
+  virtual void begin_step(double dt) = 0;
+  // Neighbour list, equation of state and force interaction at the current state. In a Symplectic step with
+  // advanced shifting, the first interaction (at t^n) also runs the free-surface pass and computes the
+  // shifting displacement of the step, before the forces (the ALE terms and the non-conservative pressure
+  // need them there).
   virtual StepMaxima interact() = 0;
   // Symplectic: saves the state at t^n and advances to t^{n+1/2} with the last interaction.
   virtual void symplectic_predictor(double dt) = 0;

@@ -36,6 +36,8 @@ struct Formulation {
   double diffusion_delta = 0.1;
   int shifting = 0;  // 0 none, 1 ignore walls, 2 ignore fixed walls, 3 full, 4 advanced
   double shift_adv_coef = -0.01;
+  bool shift_adv_ale = false;      // ALE corrective terms (advanced shifting only)
+  bool shift_adv_ncpress = false;  // non-conservative pressure (advanced shifting + ALE only)
   bool advanced_shifting() const { return shifting == 4; }
   double shift_coef = -2, shift_tfs = 0;
   double div_clean_kp = 0;  // divergence cleaning kappa (0 = off)

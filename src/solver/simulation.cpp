@@ -183,6 +183,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
       double dt;
       if (f.step == StepAlgorithm::Symplectic) {
         dt = dt_next;
+        backend_->begin_step(dt);
         const StepMaxima pre = backend_->interact();
         backend_->symplectic_predictor(dt);
         const StepMaxima cor = backend_->interact();

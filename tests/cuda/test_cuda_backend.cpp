@@ -130,8 +130,8 @@ TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
 }
 
 // The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity, the cubic spline
-// and advanced shifting (its free-surface pass): every term combination the dispatcher can pick runs the
-// same code on both sides.
+// and advanced shifting (its free-surface pass), with its ALE terms and the non-conservative pressure: every
+// term combination the dispatcher can pick runs the same code on both sides.
 TEST(CudaBackend, OtherTermsMatchCpu) {
   SKIP_WITHOUT_GPU();
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
@@ -139,7 +139,9 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
       {"dp", "0.02"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "full"}, {"DensityDT", "fourtakas"}};
   int variant = 0;
   for (const auto& extra : std::vector<std::vector<std::pair<std::string, std::string>>>{
-           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}}}) {
+           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}},
+           {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}},
+           {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}}) {
     auto set = common;
     set.insert(set.end(), extra.begin(), extra.end());
     auto cpu_set = set, gpu_set = set;

@@ -34,25 +34,55 @@ double mean_surface(const Simulation& sim, const Particles& p) {
   return sum / n;
 }
 
-TEST(AdvancedShifting, StillWaterKeepsItsVolumeForTenSeconds) {
-  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/StillWater2D.xml",
-                           {{"dp", "0.02"}, {"TimeMax", "10"}, {"TimeOut", "1"}, {"Shifting", "advanced"}}));
+struct VolumeRun {
+  double worst = 0, worst_t = 0;  // worst relative volume change and when
+  RunSummary summary;
+};
+
+// Still water at dp = 0.02 for 10 s with the given formulation; the volume measured at every output (1 s).
+VolumeRun still_water_volume(const std::vector<std::pair<std::string, std::string>>& formulation) {
+  std::vector<std::pair<std::string, std::string>> set = {{"dp", "0.02"}, {"TimeMax", "10"}, {"TimeOut", "1"}};
+  set.insert(set.end(), formulation.begin(), formulation.end());
+  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/StillWater2D.xml", set));
   const double z0 = mean_surface(sim, sim.initial_particles());
-  double worst = 0, worst_t = 0;
+  VolumeRun v;
   RunOptions opt;
   opt.output_without_files = true;
   opt.quiet = true;
   opt.on_output = [&](double t, long, const Particles& p) {
     const double rel = mean_surface(sim, p) / z0 - 1;
-    if (std::abs(rel) > std::abs(worst)) { worst = rel; worst_t = t; }
+    if (std::abs(rel) > std::abs(v.worst)) { v.worst = rel; v.worst_t = t; }
   };
-  const RunSummary s = sim.run(opt);
-  ASSERT_EQ(s.status, "finished") << s.message;
-  EXPECT_EQ(s.fluid_final, s.fluid_initial);
-  std::printf("advanced shifting, still water 10 s: initial surface %.4f m, worst volume change %+.3f %% at t = %.1f s\n",
-              z0, 100 * worst, worst_t);
-  EXPECT_LT(std::abs(worst), 0.005);
-  EXPECT_EQ(s.diagnostics.penetrations_max, 0u);
+  v.summary = sim.run(opt);
+  return v;
+}
+
+TEST(AdvancedShifting, StillWaterKeepsItsVolumeForTenSeconds) {
+  const VolumeRun v = still_water_volume({{"Shifting", "advanced"}});
+  ASSERT_EQ(v.summary.status, "finished") << v.summary.message;
+  EXPECT_EQ(v.summary.fluid_final, v.summary.fluid_initial);
+  std::printf("advanced shifting, still water 10 s: worst volume change %+.3f %% at t = %.1f s\n", 100 * v.worst,
+              v.worst_t);
+  EXPECT_LT(std::abs(v.worst), 0.005);
+  EXPECT_EQ(v.summary.diagnostics.penetrations_max, 0u);
+}
+
+// Issue 5: with advanced shifting + ALE terms the volume drift over 10 s is smaller than with standard
+// (Skillen) shifting (the seed's conclusion "advanced shifting + ALE performs better in terms of volume
+// conservation with respect to Skillen"). Skillen as the `std` preset of tools/formulations.json (nofixed,
+// A = -2, ShiftTFS = 1.5). Both measured the same way (above); measured figures in docs/validation.md.
+TEST(AdvancedShifting, AleTermsKeepTheVolumeBetterThanSkillenShifting) {
+  const VolumeRun skillen = still_water_volume(
+      {{"Shifting", "nofixed"}, {"ShiftCoef", "-2"}, {"ShiftForm", "skillen"}, {"ShiftTFS", "1.5"}});
+  const VolumeRun ale = still_water_volume({{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}});
+  ASSERT_EQ(skillen.summary.status, "finished") << skillen.summary.message;
+  ASSERT_EQ(ale.summary.status, "finished") << ale.summary.message;
+  std::printf("still water 10 s, worst volume change: Skillen %+.3f %% (t = %.1f s), advanced + ALE %+.3f %% (t = %.1f s)\n",
+              100 * skillen.worst, skillen.worst_t, 100 * ale.worst, ale.worst_t);
+  EXPECT_LT(std::abs(ale.worst), std::abs(skillen.worst));
+  EXPECT_LT(std::abs(ale.worst), 0.005);
+  EXPECT_EQ(ale.summary.fluid_final, ale.summary.fluid_initial);
+  EXPECT_EQ(ale.summary.diagnostics.penetrations_max, 0u);
 }
 
 }  // namespace

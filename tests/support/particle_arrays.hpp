@@ -1,5 +1,6 @@
 // Particle arrays in cell order for tests that call the force loop directly.
 #pragma once
+#include <random>
 #include <vector>
 
 #include "backends/cpu/forces.hpp"
@@ -12,6 +13,9 @@ struct ParticleArrays {
   std::vector<real> rho, press, drho, inv_rho, psi, dpsi;
   std::vector<std::uint8_t> type;
   std::vector<ShiftAccum> shift;
+  std::vector<Vec3f> shift_disp;     // advanced shifting's displacement (ALE terms)
+  std::vector<SurfaceState> surface;  // free-surface state (non-conservative pressure)
+  real inv_dt = 1;
   CellList cells;
 
   // Sorts `unsorted` (with its types) by cell into pos/type and sizes every other array.
@@ -25,14 +29,34 @@ struct ParticleArrays {
     vel.assign(n, Vec3f()); ace.assign(n, Vec3f()); rho.assign(n, 1000); press.assign(n, 0); drho.assign(n, 0);
     shift.assign(n, ShiftAccum{});
     psi.assign(n, 0); dpsi.assign(n, 0);
+    shift_disp.assign(n, Vec3f());
+    surface.assign(n, SurfaceState{});
   }
   InteractionInput in() {
     inv_rho.resize(rho.size());
     for (std::size_t i = 0; i < rho.size(); ++i) inv_rho[i] = real(1) / rho[i];
     return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), inv_rho.data(), type.data(),
-            psi.data()};
+            psi.data(), shift_disp.data(), inv_dt, surface.data()};
   }
   InteractionOutput out() { return {ace.data(), drho.data(), shift.data(), dpsi.data()}; }
 };
+
+// An n x n (x n in 3D) lattice patch of spacing dp from the origin, each particle moved by up to
+// jitter*dp per axis (seeded), sorted by cell for a kernel of smoothing length h; all fluid.
+inline ParticleArrays lattice_patch(int n, double dp, int dim, double jitter, unsigned seed, double h) {
+  ParticleArrays p;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int ny = dim == 3 ? n : 1;
+  std::vector<Vec3d> pos;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < n; ++i)
+        pos.emplace_back((i + 0.5 + jitter * u(rng)) * dp, dim == 3 ? (j + 0.5 + jitter * u(rng)) * dp : 0.0,
+                         (k + 0.5 + jitter * u(rng)) * dp);
+  p.cells.configure(Vec3d(-dp, dim == 3 ? -dp : 0, -dp), Vec3d((n + 1) * dp, (n + 1) * dp, (n + 1) * dp), 2 * h, dim);
+  p.place(pos, std::vector<std::uint8_t>(pos.size(), kFluid));
+  return p;
+}
 
 }  // namespace shoal::testing

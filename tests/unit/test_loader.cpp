@@ -60,7 +60,7 @@ TEST(Loader, UnknownParameterSuggests) {
 }
 
 TEST(Loader, UnsupportedDualSphysicsKeySaysSo) {
-  const std::string e = error_of(kGood, {{"ShiftAdvALE", "1"}});
+  const std::string e = error_of(kGood, {{"RigidAlgorithm", "1"}});
   EXPECT_NE(e.find("not supported by this version of Shoal"), std::string::npos) << e;
 }
 
@@ -203,6 +203,24 @@ TEST(Loader, DivergenceCleaningNeedsSymplectic) {
   const std::string e = error_of(kGood, {{"DivCleanKp", "10"}, {"StepAlgorithm", "verlet"}});
   EXPECT_NE(e.find("parameter 'DivCleanKp': divergence cleaning needs the Symplectic scheme"), std::string::npos) << e;
   EXPECT_NE(e.find("set StepAlgorithm=symplectic"), std::string::npos) << e;
+}
+
+TEST(Loader, AleTermsNeedAdvancedShifting) {
+  const std::string e = error_of(kGood, {{"ShiftAdvALE", "1"}, {"Shifting", "full"}});
+  EXPECT_NE(e.find("parameter 'ShiftAdvALE': the ALE terms correct advanced shifting"), std::string::npos) << e;
+  EXPECT_NE(e.find("set Shifting=advanced"), std::string::npos) << e;
+  EXPECT_NE(error_of(kGood, {{"ShiftAdvALE", "2"}}).find("out of range"), std::string::npos);
+}
+
+TEST(Loader, NonConservativePressureNeedsAdvancedShiftingAndAle) {
+  for (const auto& set : std::vector<std::vector<std::pair<std::string, std::string>>>{
+           {{"ShiftAdvNCPress", "1"}},
+           {{"ShiftAdvNCPress", "1"}, {"Shifting", "advanced"}, {"StepAlgorithm", "symplectic"}}}) {
+    const std::string e = error_of(kGood, set);
+    EXPECT_NE(e.find("parameter 'ShiftAdvNCPress': non-conservative pressure needs advanced shifting with its ALE"),
+              std::string::npos) << e;
+    EXPECT_NE(e.find("set Shifting=advanced and ShiftAdvALE=1"), std::string::npos) << e;
+  }
 }
 
 }  // namespace

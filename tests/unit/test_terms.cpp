@@ -17,21 +17,8 @@ namespace {
 
 using Patch = testing::ParticleArrays;
 
-// An n x n (x m in 3D) lattice patch of spacing dp, jittered, sorted by cell.
 Patch make_patch(int n, double dp, int dim, double jitter, unsigned seed, double h) {
-  Patch p;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const int ny = dim == 3 ? n : 1;
-  std::vector<Vec3d> pos;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < n; ++i)
-        pos.emplace_back((i + 0.5 + jitter * u(rng)) * dp, dim == 3 ? (j + 0.5 + jitter * u(rng)) * dp : 0.0,
-                         (k + 0.5 + jitter * u(rng)) * dp);
-  p.cells.configure(Vec3d(-dp, dim == 3 ? -dp : 0, -dp), Vec3d((n + 1) * dp, (n + 1) * dp, (n + 1) * dp), 2 * h, dim);
-  p.place(pos, std::vector<std::uint8_t>(pos.size(), kFluid));
-  return p;
+  return testing::lattice_patch(n, dp, dim, jitter, seed, h);
 }
 
 template <class K, class V, class D>

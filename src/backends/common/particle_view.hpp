@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/free_surface.hpp"
 #include "shoal/physics/shifting.hpp"
 #include "shoal/physics/time_step.hpp"
 
@@ -18,6 +19,11 @@ struct InteractionInput {
   const real* inv_rho = nullptr;  // 1/rho, computed with the pressure (saves two divisions per pair)
   const std::uint8_t* type = nullptr;
   const real* psi = nullptr;  // divergence cleaning's psi, only when it is on
+  // Advanced shifting's displacement of this step (walls: zero) and 1/dt, which turns it into the shifting
+  // velocity; only when the ALE terms are on.
+  const Vec3f* shift_disp = nullptr;
+  real inv_dt = 0;
+  const SurfaceState* surface = nullptr;  // the free-surface state, only with non-conservative pressure
 };
 
 struct InteractionOutput {

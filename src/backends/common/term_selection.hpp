@@ -1,4 +1,5 @@
-// From the run-time formulation (XML keys Kernel, ViscoTreatment, DensityDT, Shifting, DivCleanKp) to one compiled
+// From the run-time formulation (XML keys Kernel, ViscoTreatment, DensityDT, Shifting, ShiftAdvALE, ShiftAdvNCPress,
+// DivCleanKp) to one compiled
 // combination of term types: with_force_terms(setup, f) builds the ForceTerms of the selected
 // combination and calls f(terms). f is a generic lambda; each backend instantiates its own loop for every
 // combination (so a term that is off is not in the loop at all) and returns a handle of one type.
@@ -15,16 +16,18 @@ namespace shoal {
 
 namespace term_selection_detail {
 
-template <class F, class K, class V, class D, class S, class C>
+template <class F, class K, class V, class D, class S, class A, class P, class C>
 auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, const D& diffusion, const S& shifting,
-           const C& cleaning) {
-  ForceTerms<K, V, D, S, C> terms;
+           const A& ale, const P& pressure, const C& cleaning) {
+  ForceTerms<K, V, D, S, C, A, P> terms;
   const Constants& c = s.constants;
   terms.kernel = kernel;
   terms.viscosity = visco;
   terms.diffusion = diffusion;
   terms.shifting = shifting;
   terms.cleaning = cleaning;
+  terms.ale = ale;
+  terms.pressure = pressure;
   terms.support2 = real(c.support() * c.support());
   terms.eta2 = real(c.eta2());
   terms.mass_fluid = real(c.mass_fluid);
@@ -33,23 +36,34 @@ auto build(const SimulationSetup& s, F&& f, const K& kernel, const V& visco, con
   return f(terms);
 }
 
-template <class F, class K, class V, class D, class S>
-auto with_cleaning(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d, const S& sh) {
-  if (!s.formulation.divergence_cleaning()) return build(s, f, k, v, d, sh, NoDivergenceCleaning{});
+template <class F, class K, class V, class D, class S, class A, class P>
+auto with_cleaning(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d, const S& sh, const A& ale,
+                   const P& pr) {
+  if (!s.formulation.divergence_cleaning()) return build(s, f, k, v, d, sh, ale, pr, NoDivergenceCleaning{});
   DivergenceCleaning clean;
   clean.c0sq = real(s.constants.c0 * s.constants.c0);
   clean.kappa = real(s.formulation.div_clean_kp);
   clean.inv_h = real(1.0 / s.constants.h);
-  return build(s, f, k, v, d, sh, clean);
+  return build(s, f, k, v, d, sh, ale, pr, clean);
 }
 
 template <class F, class K, class V, class D>
 auto with_shifting(const SimulationSetup& s, F&& f, const K& k, const V& v, const D& d) {
-  // Advanced shifting (4) needs no sums in the force loop: its own pre-interaction pass computes them.
-  if (s.formulation.shifting == 0 || s.formulation.advanced_shifting()) return with_cleaning(s, f, k, v, d, NoShifting{});
+  const Formulation& fm = s.formulation;
+  if (fm.shifting == 0) return with_cleaning(s, f, k, v, d, NoShifting{}, NoAleCorrection{}, SymmetricPressure{});
+  if (fm.advanced_shifting()) {
+    // Advanced shifting (4) needs no sums in the force loop: its own pre-interaction pass computes them. Its
+    // ALE terms and the non-conservative pressure (which needs them) are in the loop.
+    if (!fm.shift_adv_ale) return with_cleaning(s, f, k, v, d, NoShifting{}, NoAleCorrection{}, SymmetricPressure{});
+    if (!fm.shift_adv_ncpress) return with_cleaning(s, f, k, v, d, NoShifting{}, AleCorrection{}, SymmetricPressure{});
+    NonConservativePressure ncp;
+    ncp.w0 = k.w(real(0));
+    ncp.two_d = s.constants.dim == 2;
+    return with_cleaning(s, f, k, v, d, NoShifting{}, AleCorrection{}, ncp);
+  }
   StandardShifting shift;
-  shift.mode = s.formulation.shifting;
-  return with_cleaning(s, f, k, v, d, shift);
+  shift.mode = fm.shifting;
+  return with_cleaning(s, f, k, v, d, shift, NoAleCorrection{}, SymmetricPressure{});
 }
 
 template <class F, class K, class V>
@@ -104,6 +118,8 @@ std::string describe(const SimulationSetup& s, const Terms& t) {
   using T = std::decay_t<decltype(t)>;
   std::string d = std::string(name_of(s.formulation.kernel)) + " + " + decltype(T::viscosity)::name + " + " +
                   decltype(T::diffusion)::name + " + " + decltype(T::shifting)::name;
+  if (T::AleType::active) d += std::string(" + ") + T::AleType::name;
+  if (T::PressureType::active) d += std::string(" + ") + T::PressureType::name;
   if (T::CleaningType::active) d += std::string(" + ") + T::CleaningType::name;
   return d;
 }

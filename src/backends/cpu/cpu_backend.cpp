@@ -37,13 +37,15 @@ struct ForceKernel {
   std::string description;
   bool shifting = false;
   bool cleaning = false;
+  bool ale = false, ncpress = false;
 };
 
 ForceKernel select_forces(const SimulationSetup& s) {
   return with_force_terms(s, [&](const auto& terms) {
     using Terms = std::decay_t<decltype(terms)>;
     return ForceKernel{std::make_shared<Terms>(terms), &forces_entry<Terms>, describe(s, terms),
-                       Terms::ShiftingType::active, Terms::CleaningType::active};
+                       Terms::ShiftingType::active, Terms::CleaningType::active, Terms::AleType::active,
+                       Terms::PressureType::active};
   });
 }
 
@@ -118,12 +120,15 @@ class CpuBackend final : public Backend {
            (psi_.capacity() + psi0_.capacity() + dpsi_.capacity()) * sizeof(real);
   }
 
+  void begin_step(double dt) override { step_dt_ = dt; }
+
   StepMaxima interact() override {
     sort_by_cell();
-    return forces_only();
+    return forces_only(advanced_ && !predicted_);
   }
 
-  StepMaxima forces_only() {
+  // EOS and the force loop on the sorted state; surface_pass: advanced shifting's pass first (at t^n).
+  StepMaxima forces_only(bool surface_pass = false) {
     const long n = long(size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
@@ -132,13 +137,20 @@ class CpuBackend final : public Backend {
     }
     InteractionInput in{std::uint32_t(n), pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data(),
                         forces_.cleaning ? psi_.data() : nullptr};
+    if (advanced_) {
+      if (surface_pass || adv_shift_.size() != size()) advanced_shift_pass(in);  // (the latter: a benchmark's)
+      if (forces_.ale) {
+        in.shift_disp = adv_shift_.data();
+        in.inv_dt = step_dt_ > 0 ? real(1 / step_dt_) : real(0);
+      }
+      if (forces_.ncpress) in.surface = surface_.data();
+    }
     InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr,
                           forces_.cleaning ? dpsi_.data() : nullptr};
     return forces_.fn(forces_.terms.get(), cells_, in, out);
   }
 
   void symplectic_predictor(double dt) override {
-    if (advanced_) advanced_shift_pass();
     pos0_ = pos_; vel0_ = vel_; rho0_ = rho_;
     const stage::Params p = params(dt);
     const long n = long(size());
@@ -260,11 +272,9 @@ class CpuBackend final : public Backend {
     };
   }
 
-  // Advanced shifting: the free-surface pass on the state at t^n (sorted, with 1/rho from the last
-  // interaction) and the displacement the corrector will add.
-  void advanced_shift_pass() {
-    const InteractionInput in{std::uint32_t(size()), pos_.data(), vel_.data(), rho_.data(), press_.data(),
-                              inv_rho_.data(), type_.data()};
+  // Advanced shifting: the free-surface pass on the state at t^n (sorted, with its 1/rho) and the
+  // displacement the corrector will add.
+  void advanced_shift_pass(const InteractionInput& in) {
     surface_pass_(in);
     adv_shift_.resize(size());
     const long n = long(size());
@@ -328,6 +338,7 @@ class CpuBackend final : public Backend {
   std::vector<std::uint32_t> id_, order_, scratch_u32_;
   bool predicted_ = false;
   bool has_bodies_ = false;
+  double step_dt_ = 0;  // the Symplectic step being taken (begin_step)
   std::vector<ShiftAccum> shift_;
   std::vector<real> psi_, psi0_, dpsi_;  // divergence cleaning only
   ShiftLaw shift_law_;

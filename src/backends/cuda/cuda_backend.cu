@@ -43,13 +43,15 @@ struct DeviceForces {
   std::string description;
   bool shifting = false;
   bool cleaning = false;
+  bool ale = false, ncpress = false;
 };
 
 DeviceForces select_device_forces(const SimulationSetup& s) {
   return with_force_terms(s, [&](const auto& terms) {
     using Terms = std::decay_t<decltype(terms)>;
     return DeviceForces{std::make_shared<Terms>(terms), &launch_forces<Terms>, describe(s, terms),
-                        Terms::ShiftingType::active, Terms::CleaningType::active};
+                        Terms::ShiftingType::active, Terms::CleaningType::active, Terms::AleType::active,
+                        Terms::PressureType::active};
   });
 }
 
@@ -155,9 +157,11 @@ class CudaBackend final : public Backend {
            adv_shift_.bytes() + psi_.bytes() + psi0_.bytes() + dpsi_.bytes();
   }
 
+  void begin_step(double dt) override { step_dt_ = dt; }
+
   StepMaxima interact() override {
     sort_by_cell();
-    launch_forces_only();
+    launch_forces_only(advanced_ && !predicted_);
     unsigned m[4];
     check(cudaMemcpy(m, counters_.data(), sizeof m, cudaMemcpyDeviceToHost), "step maxima");
     return {double(bits_to_float(m[0])), double(bits_to_float(m[1])), double(bits_to_float(m[2])),
@@ -165,7 +169,6 @@ class CudaBackend final : public Backend {
   }
 
   void symplectic_predictor(double dt) override {
-    if (advanced_) advanced_shift_pass();
     pos0_.copy_from(pos_); vel0_.copy_from(vel_); rho0_.copy_from(rho_);
     if (n_) cuda::predictor_kernel<<<blocks_for(n_), kThreads>>>(n_, type_.data(), pos_.data(), vel_.data(), rho_.data(),
                                                              ace_.data(), drho_.data(), make_stage_params(setup_, dt));
@@ -306,11 +309,10 @@ class CudaBackend final : public Backend {
   }
 
  private:
-  // Advanced shifting: the free-surface pass on the state at t^n (sorted, 1/rho from the last interaction)
-  // and the displacement the corrector adds.
-  void advanced_shift_pass() {
+  // Advanced shifting: the free-surface pass on the state at t^n (sorted, with its 1/rho) and the
+  // displacement the corrector adds.
+  void advanced_shift_pass(const InteractionInput& in) {
     if (n_ == 0) return;
-    const InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data()};
     const NeighbourCells cells{cells_.geometry(), cells_.span(), cells_.cell_begin()};
     classified_.resize(n_);
     surface_type_.resize(n_);
@@ -335,13 +337,22 @@ class CudaBackend final : public Backend {
     return f;
   }
 
-  // EOS and the force kernel on the current (sorted) state; maxima land in counters_[0..2].
-  void launch_forces_only() {
+  // EOS and the force kernel on the current (sorted) state; maxima land in counters_[0..3]. surface_pass:
+  // advanced shifting's pass first (at t^n).
+  void launch_forces_only(bool surface_pass = false) {
     check(cudaMemsetAsync(counters_.data(), 0, 4 * sizeof(unsigned)), "maxima reset");
     if (n_ == 0) return;
     cuda::eos_kernel<<<blocks_for(n_, 256), 256>>>(n_, rho_.data(), eos_, press_.data(), inv_rho_.data());
-    const InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data(),
-                              forces_.cleaning ? psi_.data() : nullptr};
+    InteractionInput in{n_, pos_.data(), vel_.data(), rho_.data(), press_.data(), inv_rho_.data(), type_.data(),
+                        forces_.cleaning ? psi_.data() : nullptr};
+    if (advanced_) {
+      if (surface_pass || adv_shift_.size() != n_) advanced_shift_pass(in);  // (the latter: a benchmark's)
+      if (forces_.ale) {
+        in.shift_disp = adv_shift_.data();
+        in.inv_dt = step_dt_ > 0 ? real(1 / step_dt_) : real(0);
+      }
+      if (forces_.ncpress) in.surface = surface_.data();
+    }
     const InteractionOutput out{ace_.data(), drho_.data(), forces_.shifting ? shift_.data() : nullptr,
                                 forces_.cleaning ? dpsi_.data() : nullptr};
     const cuda::DeviceGrid grid{cells_.geometry(), cells_.span(), cells_.cell_begin()};
@@ -390,6 +401,7 @@ class CudaBackend final : public Backend {
   stage::Limits limits_;
   std::uint32_t n_ = 0;
   bool predicted_ = false, has_bodies_ = false;
+  double step_dt_ = 0;  // the Symplectic step being taken (begin_step)
   int body_count_ = 0;
   DeviceArray<Vec3d> pos_, pos0_, pos_prev_, origin_, scratch_d3_, body_disp_, body_vel_;
   DeviceArray<Vec3f> vel_, vel0_, vel_prev_, ace_, scratch_f3_;

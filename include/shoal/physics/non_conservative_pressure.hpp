@@ -1,0 +1,78 @@
+// Non-conservative pressure gradient (Michel et al. 2023, Phys. Fluids; the seed's "Non-conservative
+// pressure formulation"; DualSPHysics ShiftAdvNCPress, reference §5.4). XML key: ShiftAdvNCPress=1 (needs
+// advanced shifting and its ALE terms).
+//
+//   interior particles (free-surface type 0, Shepard sum > 0.95, L_a invertible):
+//     (du_a/dt)_P = -(1/rho_a) L_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab           first-order consistent
+//   all others (surface, near-surface, isolated, poorly supported):
+//     (du_a/dt)_P = -sum_b m_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab             symmetric (pressure_gradient.hpp)
+// with the Bonet & Lok (1999) correction matrix L_a = sum_b V_b grad_a W_ab (x) (x_b - x_a) (so that
+// L_a^-1 sum_b V_b (f_b - f_a) grad_a W_ab is exact for a linear f; free_surface.hpp uses the same L) and the
+// Shepard sum  sum_b V_b W_ab + V_a W(0)  (the particle's own volume included). Both sums run over fluid and
+// wall neighbours, with the wall pressures of the DBC particles. The difference form is not antisymmetric
+// in a, b, so it does not conserve momentum; near the surface, where the support is cut, it would also
+// see the missing neighbours as P = 0 only through L, which is why those particles keep the symmetric form.
+// A singular L (|det| <= 1e-3; L = I in a full support) falls back to the symmetric form (DualSPHysics
+// divides without a check).
+#pragma once
+#include <cstdint>
+
+#include "shoal/core/mat3.hpp"
+#include "shoal/core/vec.hpp"
+
+namespace shoal {
+
+struct NcPressureAccum {
+  Vec3f symmetric;   // sum of the symmetric pressure pair terms (an acceleration)
+  Vec3f difference;  // sum_b V_b (P_b - P_a) grad W
+  Mat3f l;
+  real shepard = 0;  // sum_b V_b W_ab, without a's own term
+};
+
+struct SymmetricPressure {
+  static constexpr bool active = false;
+  static constexpr const char* name = "";
+};
+
+struct NonConservativePressure {
+  static constexpr bool active = true;
+  static constexpr const char* name = "non-conservative pressure";
+  real shepard_min = real(0.95);
+  real w0 = 0;  // W(0), for a's own term of the Shepard sum
+  bool two_d = true;
+
+  // x_ab = x_a - x_b; symmetric_term: the symmetric pair acceleration of the pressure of b on a.
+  SHOAL_HD void pair(NcPressureAccum& s, const Vec3f& symmetric_term, real volume_b, real press_a, real press_b,
+                     const Vec3f& grad_w, const Vec3f& x_ab, real w_ab) const {
+    s.symmetric += symmetric_term;
+    s.difference += grad_w * (volume_b * (press_b - press_a));
+    s.l.add_outer(grad_w, -x_ab, volume_b);
+    s.shepard += volume_b * w_ab;
+  }
+
+  // The corrected gradient L^-1 g, or false when L is singular. In 2D the y row and column are the identity.
+  SHOAL_HD bool corrected(const Mat3f& l_in, const Vec3f& g, Vec3f& out) const {
+    Mat3f l = l_in, inv;
+    if (two_d) {
+      l.m[0][1] = l.m[1][0] = l.m[1][2] = l.m[2][1] = 0;
+      l.m[1][1] = 1;
+    }
+    if (!l.inverse(inv, real(1e-3))) return false;
+    out = inv * g;
+    if (two_d) out.y = 0;
+    return true;
+  }
+
+  SHOAL_HD bool uses_difference_form(const NcPressureAccum& s, bool interior, real volume_a) const {
+    return interior && s.shepard + w0 * volume_a > shepard_min;
+  }
+
+  // The pressure acceleration of particle a (interior: its free-surface type is 0).
+  SHOAL_HD Vec3f acceleration(const NcPressureAccum& s, bool interior, real volume_a, real inv_rho_a) const {
+    Vec3f grad;
+    if (uses_difference_form(s, interior, volume_a) && corrected(s.l, s.difference, grad)) return grad * (-inv_rho_a);
+    return s.symmetric;
+  }
+};
+
+}  // namespace shoal

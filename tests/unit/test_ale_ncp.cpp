@@ -1,0 +1,203 @@
+// ALE corrective terms (shoal/physics/ale.hpp, Antuono et al. 2021) and the non-conservative pressure
+// gradient (shoal/physics/non_conservative_pressure.hpp, Michel et al. 2023). References: exact properties of
+// the discrete operators (a sum of pair terms antisymmetric in a, b totals zero; the Bonet & Lok corrected
+// difference gradient is exact for a linear field) and the continuous identities the ALE terms discretise,
+// (û . grad) u and û . grad rho.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "backends/cpu/forces.hpp"
+#include "support/particle_arrays.hpp"
+
+namespace shoal {
+namespace {
+
+using Patch = testing::ParticleArrays;
+constexpr double kDp = 0.01, kH = 1.5 * kDp, kRho0 = 1000, kMass = kRho0 * kDp * kDp;
+
+template <class Ale = NoAleCorrection, class Pressure = SymmetricPressure>
+ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, NoDivergenceCleaning, Ale, Pressure> terms(
+    const Pressure& pressure = Pressure{}) {
+  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, NoDivergenceCleaning, Ale, Pressure> t;
+  t.kernel = WendlandC2(kH, 2);
+  t.viscosity.alpha_c0_h = 0;  // no viscosity: only the terms under test act
+  t.pressure = pressure;
+  t.support2 = real(4 * kH * kH); t.eta2 = real(0.01 * kH * kH);
+  t.mass_fluid = t.mass_bound = real(kMass);
+  t.two_d = true;
+  return t;
+}
+
+// The ALE sums of every particle of p by an all-pairs loop (fluid and wall neighbours; walls unshifted).
+std::vector<AleAccum> ale_sums(const Patch& p) {
+  const WendlandC2 w(kH, 2);
+  const AleCorrection ale;
+  std::vector<AleAccum> sums(p.pos.size());
+  for (std::size_t a = 0; a < p.pos.size(); ++a)
+    for (std::size_t b = 0; b < p.pos.size(); ++b) {
+      const Vec3f r(p.pos[a] - p.pos[b]);
+      const real d = norm(r);
+      if (b == a || d > 2 * kH) continue;
+      const real volume_b = real(kMass) / p.rho[b];
+      ale.pair(sums[a], volume_b, p.rho[b], p.vel[b], p.shift_disp[a], p.shift_disp[b], r * w.grad_factor(d));
+    }
+  return sums;
+}
+
+void randomise(Patch& p, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const bool fluid = p.type[i] == kFluid;
+    p.vel[i] = fluid ? Vec3f(real(u(rng)), 0, real(u(rng))) : Vec3f();
+    p.rho[i] = real(kRho0 * (1 + 0.02 * u(rng)));
+    p.shift_disp[i] = fluid ? Vec3f(real(1e-4 * u(rng)), 0, real(1e-4 * u(rng))) : Vec3f();
+  }
+}
+
+// The symmetric parts of the seed's ALE terms on an irregular cloud (lattice jittered by 0.25 dp) with random
+// u, û and rho (2 %): sum_a V_a div(rho û)_a = 0 (mass) and sum_a m_a div(rho u (x) û)_a / rho_a = 0 (linear
+// momentum), to float round-off of the sums (relative 1e-5 of the sum of magnitudes). Control: the
+// non-symmetric part rho_a div(û)_a does not total zero (above 1e-2 of its magnitudes), so the check can fail.
+TEST(AleTerms, SymmetricPartsConserveMassAndMomentum) {
+  Patch p = testing::lattice_patch(30, kDp, 2, 0.25, 17, kH);
+  randomise(p, 3);
+  const std::vector<AleAccum> sums = ale_sums(p);
+  double mass = 0, mass_scale = 0, div = 0, div_scale = 0;
+  Vec3d mom, mom_scale;
+  for (std::size_t a = 0; a < p.pos.size(); ++a) {
+    const double volume = kMass / p.rho[a];
+    const double flux = volume * AleCorrection::mass_flux(sums[a], p.rho[a]);
+    mass += flux;
+    mass_scale += std::abs(volume * p.rho[a] * sums[a].s_a) + std::abs(volume * sums[a].m);
+    const double d = volume * p.rho[a] * AleCorrection::shift_divergence(sums[a]);
+    div += d;
+    div_scale += std::abs(d);
+    const Vec3d f = Vec3d(AleCorrection::momentum_flux(sums[a], p.rho[a], p.vel[a])) * (kMass / p.rho[a]);
+    mom += f;
+    mom_scale += Vec3d(std::abs(f.x), 0, std::abs(f.z));
+  }
+  EXPECT_LT(std::abs(mass), 1e-5 * mass_scale);
+  EXPECT_LT(std::abs(mom.x), 1e-5 * mom_scale.x);
+  EXPECT_LT(std::abs(mom.z), 1e-5 * mom_scale.z);
+  EXPECT_GT(std::abs(div), 1e-2 * div_scale);
+}
+
+// The terms discretise the transport derivatives: on the interior of a regular lattice at uniform density,
+// with û = (c + lambda x, 0, d + mu z) and u = (alpha z, 0, beta x),
+//   div(rho û) -> rho0 (lambda + mu),  div(û) -> lambda + mu,  d rho/dt (ALE) -> û . grad rho = 0,
+//   d u/dt (ALE) -> (û . grad) u = (û_z alpha, 0, û_x beta).
+// SPH sums of linear fields on a regular lattice at h/dp = 1.5 are within about 1 % (the continuity test of
+// test_terms.cpp); bound 2 % of the expected magnitude. (At uniform number density a density that varies
+// would not be a fluid state: V_b = m/rho_b would no longer tile the space, and the symmetric sum is not
+// consistent then; that is why the density is uniform here.)
+TEST(AleTerms, DiscretiseTheTransportDerivatives) {
+  Patch p = testing::lattice_patch(30, kDp, 2, 0.0, 1, kH);
+  const double alpha = 2, beta = -3, c = 0.3, d = 0.2, lambda = 1.5, mu = -0.5;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    p.vel[i] = Vec3f(real(alpha * x.z), 0, real(beta * x.x));
+    p.rho[i] = real(kRho0);
+    p.shift_disp[i] = Vec3f(real(c + lambda * x.x), 0, real(d + mu * x.z));
+  }
+  const std::vector<AleAccum> sums = ale_sums(p);
+  const double div = lambda + mu;
+  int checked = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    if (x.x < 3 * kH || x.x > 0.3 - 3 * kH || x.z < 3 * kH || x.z > 0.3 - 3 * kH) continue;
+    EXPECT_NEAR(AleCorrection::mass_flux(sums[i], p.rho[i]), kRho0 * div, 0.02 * kRho0 * std::abs(div));
+    EXPECT_NEAR(AleCorrection::shift_divergence(sums[i]), div, 0.02 * std::abs(div));
+    EXPECT_NEAR(AleCorrection::density_rate(sums[i], p.rho[i]), 0, 0.02 * kRho0 * std::abs(div));
+    const Vec3f ace = AleCorrection::acceleration(sums[i], real(1) / p.rho[i], p.vel[i]);
+    const Vec3f shift = p.shift_disp[i];
+    const double ex = shift.z * alpha, ez = shift.x * beta;
+    const double scale = std::max(std::abs(ex), std::abs(ez));
+    EXPECT_NEAR(ace.x, ex, 0.02 * scale);
+    EXPECT_NEAR(ace.z, ez, 0.02 * scale);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+// The force loop adds exactly the ALE terms, with û = displacement / dt, on fluid particles, next to walls
+// too (the lowest three rows fixed walls, unshifted): loop(ALE) - loop(without) = the all-pairs sums / dt, to
+// float round-off (1e-4 of the largest term). P = 0 and no viscosity, so nothing else differs.
+TEST(AleTerms, ForceLoopAddsThemWithTheShiftingVelocity) {
+  Patch p = testing::lattice_patch(24, kDp, 2, 0.2, 5, kH);
+  std::vector<std::uint8_t> type(p.pos.size(), kFluid);
+  for (std::size_t i = 0; i < p.pos.size(); ++i)
+    if (p.pos[i].z < 3 * kDp) type[i] = kFixedBound;
+  p.place(std::vector<Vec3d>(p.pos), type);
+  randomise(p, 9);
+  p.inv_dt = real(1 / 2e-4);
+  compute_forces(terms(), p.cells, p.in(), p.out());
+  const std::vector<Vec3f> ace0 = p.ace;
+  const std::vector<real> drho0 = p.drho;
+  compute_forces(terms<AleCorrection>(), p.cells, p.in(), p.out());
+  const std::vector<AleAccum> sums = ale_sums(p);
+  double big = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i)
+    if (p.type[i] == kFluid) big = std::max(big, double(norm(AleCorrection::acceleration(sums[i], 1 / p.rho[i], p.vel[i]))));
+  big *= p.inv_dt;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    if (p.type[i] != kFluid) {
+      EXPECT_EQ(p.drho[i], drho0[i]) << "walls get no ALE terms";
+      continue;
+    }
+    const Vec3f want = AleCorrection::acceleration(sums[i], 1 / p.rho[i], p.vel[i]) * p.inv_dt;
+    EXPECT_NEAR(p.ace[i].x - ace0[i].x, want.x, 1e-4 * big);
+    EXPECT_NEAR(p.ace[i].z - ace0[i].z, want.z, 1e-4 * big);
+    const double want_rho = AleCorrection::density_rate(sums[i], p.rho[i]) * p.inv_dt;
+    EXPECT_NEAR(p.drho[i] - drho0[i], want_rho, 1e-4 * std::abs(want_rho) + 1e-3);
+  }
+}
+
+// A linear pressure field P = P0 + G . x on an irregular cloud (lattice jittered by 0.15 dp), uniform density:
+// -grad P / rho = -G / rho0. Particles of type interior whose Shepard sum (computed here, all pairs) exceeds 0.95
+// take the non-conservative form, which is exact to float round-off (bound 1e-4 of |G|/rho0: float sums of ~30
+// terms and a float 2x2 inverse); there the symmetric form is not first-order consistent and misses by more
+// than 1 %. Particles marked as surface, or poorly supported (the cloud's edges), keep the symmetric form:
+// their acceleration equals the symmetric loop's.
+TEST(NonConservativePressure, ExactForLinearPressureOnIrregularCloud) {
+  Patch p = testing::lattice_patch(30, kDp, 2, 0.15, 23, kH);
+  const Vec3d grad(3000, 0, -9810);
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    p.press[i] = real(2e4 + dot(grad, p.pos[i]));
+    p.surface[i].type = p.pos[i].x > 0.25 ? kSurface : kInterior;  // a band that must keep the symmetric form
+  }
+  compute_forces(terms(), p.cells, p.in(), p.out());
+  const std::vector<Vec3f> symmetric = p.ace;
+  NonConservativePressure ncp;
+  const WendlandC2 w(kH, 2);
+  ncp.w0 = w.w(0);
+  compute_forces(terms<AleCorrection, NonConservativePressure>(ncp), p.cells, p.in(), p.out());
+  const double g = norm(grad) / kRho0;
+  int exact = 0, kept = 0;
+  double worst_symmetric = 0;
+  for (std::size_t a = 0; a < p.pos.size(); ++a) {
+    double shepard = kDp * kDp * ncp.w0;
+    for (std::size_t b = 0; b < p.pos.size(); ++b) {
+      const double d = norm(p.pos[a] - p.pos[b]);
+      if (b != a && d <= 2 * kH) shepard += kDp * kDp * w.w(real(d));
+    }
+    if (p.surface[a].type == kInterior && shepard > 0.95) {
+      EXPECT_NEAR(p.ace[a].x, -grad.x / kRho0, 1e-4 * g);
+      EXPECT_NEAR(p.ace[a].z, -grad.z / kRho0, 1e-4 * g);
+      worst_symmetric = std::max(worst_symmetric, double(norm(symmetric[a] - Vec3f(grad * (-1 / kRho0)))));
+      ++exact;
+    } else {
+      EXPECT_NEAR(p.ace[a].x, symmetric[a].x, 1e-5 * std::abs(symmetric[a].x) + 1e-5 * g);
+      EXPECT_NEAR(p.ace[a].z, symmetric[a].z, 1e-5 * std::abs(symmetric[a].z) + 1e-5 * g);
+      ++kept;
+    }
+  }
+  EXPECT_GT(exact, 300);
+  EXPECT_GT(kept, 200);
+  EXPECT_GT(worst_symmetric, 0.01 * g);
+}
+
+}  // namespace
+}  // namespace shoal
