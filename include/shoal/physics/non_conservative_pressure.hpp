@@ -10,10 +10,10 @@
 // L_a^-1 sum_b V_b (f_b - f_a) grad_a W_ab is exact for a linear f; free_surface.hpp uses the same L) and the
 // Shepard sum  sum_b V_b W_ab + V_a W(0)  (the particle's own volume included). Both sums run over fluid and
 // wall neighbours, with the wall pressures of the DBC particles. The difference form is not antisymmetric
-// in a, b, so it does not conserve momentum; near the surface, where the support is cut, it would also
-// see the missing neighbours as P = 0 only through L, which is why those particles keep the symmetric form.
+// in a, b, so it does not conserve momentum; near the surface the support is cut (and nothing there says
+// P = 0 beyond it), which is why those particles keep the symmetric form.
 // A singular L (|det| <= 1e-3; L = I in a full support) falls back to the symmetric form (DualSPHysics
-// divides without a check).
+// divides without a check). L is symmetric here because grad W is parallel to x_ab.
 #pragma once
 #include <cstdint>
 
@@ -22,10 +22,11 @@
 
 namespace shoal {
 
+// L is symmetric (grad W = F x_ab, so L = -sum_b V_b F x_ab (x) x_ab): six sums in 3D, three in 2D.
 struct NcPressureAccum {
   Vec3f symmetric;   // sum of the symmetric pressure pair terms (an acceleration)
   Vec3f difference;  // sum_b V_b (P_b - P_a) grad W
-  Mat3f l;
+  real lxx = 0, lyy = 0, lzz = 0, lxy = 0, lxz = 0, lyz = 0;
   real shepard = 0;  // sum_b V_b W_ab, without a's own term
 };
 
@@ -41,23 +42,33 @@ struct NonConservativePressure {
   real w0 = 0;  // W(0), for a's own term of the Shepard sum
   bool two_d = true;
 
-  // x_ab = x_a - x_b; symmetric_term: the symmetric pair acceleration of the pressure of b on a.
+  // x_ab = x_a - x_b, grad_w = grad_factor * x_ab; symmetric_term: the symmetric pair acceleration of the
+  // pressure of b on a.
   SHOAL_HD void pair(NcPressureAccum& s, const Vec3f& symmetric_term, real volume_b, real press_a, real press_b,
                      const Vec3f& grad_w, const Vec3f& x_ab, real w_ab) const {
     s.symmetric += symmetric_term;
     s.difference += grad_w * (volume_b * (press_b - press_a));
-    s.l.add_outer(grad_w, -x_ab, volume_b);
+    const Vec3f g = grad_w * (-volume_b);  // L += V_b grad W (x) (x_b - x_a)
+    s.lxx += g.x * x_ab.x; s.lxz += g.x * x_ab.z; s.lzz += g.z * x_ab.z;
+    if (!two_d) { s.lyy += g.y * x_ab.y; s.lxy += g.x * x_ab.y; s.lyz += g.y * x_ab.z; }
     s.shepard += volume_b * w_ab;
   }
 
-  // The corrected gradient L^-1 g, or false when L is singular. In 2D the y row and column are the identity.
-  SHOAL_HD bool corrected(const Mat3f& l_in, const Vec3f& g, Vec3f& out) const {
-    Mat3f l = l_in, inv;
+  SHOAL_HD Mat3f matrix(const NcPressureAccum& s) const {
+    Mat3f l;
+    l.m[0][0] = s.lxx; l.m[2][2] = s.lzz; l.m[0][2] = l.m[2][0] = s.lxz;
     if (two_d) {
-      l.m[0][1] = l.m[1][0] = l.m[1][2] = l.m[2][1] = 0;
-      l.m[1][1] = 1;
+      l.m[1][1] = 1;  // 2D: the y row and column are the identity
+    } else {
+      l.m[1][1] = s.lyy; l.m[0][1] = l.m[1][0] = s.lxy; l.m[1][2] = l.m[2][1] = s.lyz;
     }
-    if (!l.inverse(inv, real(1e-3))) return false;
+    return l;
+  }
+
+  // The corrected gradient L^-1 g, or false when L is singular.
+  SHOAL_HD bool corrected(const NcPressureAccum& s, const Vec3f& g, Vec3f& out) const {
+    Mat3f inv;
+    if (!matrix(s).inverse(inv, real(1e-3))) return false;
     out = inv * g;
     if (two_d) out.y = 0;
     return true;
@@ -70,7 +81,7 @@ struct NonConservativePressure {
   // The pressure acceleration of particle a (interior: its free-surface type is 0).
   SHOAL_HD Vec3f acceleration(const NcPressureAccum& s, bool interior, real volume_a, real inv_rho_a) const {
     Vec3f grad;
-    if (uses_difference_form(s, interior, volume_a) && corrected(s.l, s.difference, grad)) return grad * (-inv_rho_a);
+    if (uses_difference_form(s, interior, volume_a) && corrected(s, s.difference, grad)) return grad * (-inv_rho_a);
     return s.symmetric;
   }
 };

@@ -117,7 +117,8 @@ std::string describe(const SimulationSetup& s, const Terms& t) {
   (void)t;
   using T = std::decay_t<decltype(t)>;
   std::string d = std::string(name_of(s.formulation.kernel)) + " + " + decltype(T::viscosity)::name + " + " +
-                  decltype(T::diffusion)::name + " + " + decltype(T::shifting)::name;
+                  decltype(T::diffusion)::name + " + " +
+                  (s.formulation.advanced_shifting() ? "advanced shifting" : decltype(T::shifting)::name);
   if (T::AleType::active) d += std::string(" + ") + T::AleType::name;
   if (T::PressureType::active) d += std::string(" + ") + T::PressureType::name;
   if (T::CleaningType::active) d += std::string(" + ") + T::CleaningType::name;
