@@ -43,6 +43,7 @@ shoal_test(test_regression_taylor_green regression regression/test_taylor_green.
 shoal_test(test_regression_divergence_cleaning regression regression/test_divergence_cleaning.cpp)
 shoal_test_shared_run(test_regression_piston_waves regression regression/test_piston_waves.cpp)
 shoal_test(test_stability stability stability/test_stability.cpp)
+shoal_test(test_regression_piston_ncp slow regression/test_piston_ncp.cpp)
 shoal_test(test_stability_slow slow stability/test_stability.cpp)
 target_compile_definitions(test_stability_slow PRIVATE SHOAL_STABILITY_SLOW)
 if(SHOAL_CUDA)

@@ -23,6 +23,7 @@
 #include "case/loader.hpp"
 #include "solver/simulation.hpp"
 #include "support/csv.hpp"
+#include "support/wave_height.hpp"
 
 namespace shoal {
 namespace {
@@ -52,25 +53,11 @@ RunSummary PistonWaves::summary_;
 TEST_F(PistonWaves, HeightAtSixAndAHalfMetresMatchesTheory) {
   ASSERT_EQ(summary_.status, "finished") << summary_.message;
   EXPECT_EQ(summary_.fluid_final, summary_.fluid_initial);
-  const auto rows = read_csv(dir_ / "gauges" / "eta_x6.5.csv");
-  ASSERT_GT(rows.size(), 600u);
-  const double z0 = rows.front()[1];  // the gauge is zeroed on still water
-  std::vector<double> ups;
-  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
-    const double t = rows[i][0], e0 = rows[i][1] - z0, e1 = rows[i + 1][1] - z0;
-    if (t >= 7.6 && e0 < 0 && e1 >= 0) ups.push_back(t + (rows[i + 1][0] - t) * (-e0) / (e1 - e0));
-  }
-  ASSERT_GE(ups.size(), 3u);
-  double h_sum = 0, t_sum = 0;
-  for (std::size_t w = 0; w + 1 < ups.size(); ++w) {
-    double hi = -1e9, lo = 1e9;
-    for (const auto& r : rows)
-      if (r[0] >= ups[w] && r[0] < ups[w + 1]) { hi = std::max(hi, r[1]); lo = std::min(lo, r[1]); }
-    h_sum += hi - lo;
-    t_sum += ups[w + 1] - ups[w];
-  }
-  const double waves = double(ups.size() - 1), height = h_sum / waves, period = t_sum / waves;
-  std::printf("x = 6.5 m: %g waves, H = %.4f m (%+.1f %% of 0.15), T = %.3f s\n", waves, height,
+  const testing::WaveStats w = testing::zero_upcrossing_waves(dir_ / "gauges" / "eta_x6.5.csv", 7.6);
+  ASSERT_GT(w.samples, 600u);
+  ASSERT_GE(w.waves, 2);
+  const double height = w.height, period = w.period;
+  std::printf("x = 6.5 m: %d waves, H = %.4f m (%+.1f %% of 0.15), T = %.3f s\n", w.waves, height,
               100 * (height / 0.15 - 1), period);
   EXPECT_NEAR(height, 0.15, 0.10 * 0.15);
   EXPECT_NEAR(period, 2.0, 0.02 * 2.0);
