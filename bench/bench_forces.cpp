@@ -96,6 +96,12 @@ void terms() {
       {"StepAlgorithm=symplectic", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}}},
       {"Shifting=nofixed", {{"DensityDT", "none"}, {"Shifting", "nofixed"}}},
       {"symplectic + DivCleanKp=10", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}, {"DivCleanKp", "10"}}},
+      {"symplectic + Shifting=advanced", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "advanced"}}},
+      {"symplectic + advanced + ShiftAdvALE=1",
+       {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "advanced"}, {"ShiftAdvALE", "1"}}},
+      {"symplectic + advanced + ALE + ShiftAdvNCPress=1",
+       {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "advanced"}, {"ShiftAdvALE", "1"},
+        {"ShiftAdvNCPress", "1"}}},
   };
   interaction_time(variants[0].second, 100);  // warm-up: threads, page faults, clocks
   std::vector<double> best(variants.size(), 1e30);

@@ -15,7 +15,8 @@
 //    there this check FAILS today: from t ~ 9.5 s the square initial lattice reorganises and the kinetic
 //    energy grows ~180x by t = 26 s (max |u| 2 cm/s) — a known open defect (docs/stability.md, issue 10).
 // Formulations: standard (no shifting), Skillen shifting, advanced shifting, standard + divergence cleaning
-// (DivCleanKp = 10); ALE and NC pressure join the matrix as they land (docs/stability.md).
+// (DivCleanKp = 10), advanced shifting + ALE terms, and + non-conservative pressure (docs/stability.md). The
+// splash bound of advanced shifting on the plunge applies to all three advanced variants.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -144,6 +145,8 @@ const std::vector<Formulation>& formulations() {
       {"skillen", {{"Shifting", "nofixed"}, {"ShiftCoef", "-2"}, {"ShiftTFS", "1.5"}}},
       {"advanced", {{"Shifting", "advanced"}}},
       {"divclean", {{"DivCleanKp", "10"}}},
+      {"advanced-ale", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}}},
+      {"advanced-ale-ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}},
   };
   return f;
 }
@@ -168,7 +171,7 @@ void check_stable(const HardCase& hc, const Formulation& form) {
   ASSERT_EQ(s.status, "finished") << s.message << " (the last good state is in " << dir << ")";
   EXPECT_EQ(s.excluded_density, 0u) << "particles left rho in [RhopOutMin, RhopOutMax]: see " << dir / "excluded.csv";
   const std::size_t allowed =
-      form.name == "advanced" ? std::max(hc.allowed_position_exclusions, hc.advanced_shifting_exclusions)
+      form.name.rfind("advanced", 0) == 0 ? std::max(hc.allowed_position_exclusions, hc.advanced_shifting_exclusions)
                               : hc.allowed_position_exclusions;
   EXPECT_LE(s.excluded_position, allowed) << "see " << dir / "excluded.csv";
   EXPECT_EQ(d.non_finite_max, 0u);
@@ -226,7 +229,7 @@ TEST_P(Stability, StaysStable) {
   check_stable(ci_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, 6), ::testing::Range(0, 4)),
+INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, 6), ::testing::Range(0, int(formulations().size()))),
                          [](const auto& info) {
                            return ci_cases()[std::get<0>(info.param)].name + "_" +
                                   formulations()[std::get<1>(info.param)].name;
@@ -244,7 +247,7 @@ TEST_P(StabilitySlow, StaysStable) {
   check_stable(slow_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, 2), ::testing::Range(0, 4)),
+INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, 2), ::testing::Range(0, int(formulations().size()))),
                          [](const auto& info) {
                            return slow_cases()[std::get<0>(info.param)].name + "_" +
                                   formulations()[std::get<1>(info.param)].name;
