@@ -145,8 +145,8 @@ const std::vector<Formulation>& formulations() {
       {"skillen", {{"Shifting", "nofixed"}, {"ShiftCoef", "-2"}, {"ShiftTFS", "1.5"}}},
       {"advanced", {{"Shifting", "advanced"}}},
       {"divclean", {{"DivCleanKp", "10"}}},
-      {"advanced-ale", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}}},
-      {"advanced-ale-ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}},
+      {"advanced_ale", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}}},
+      {"advanced_ale_ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}},
   };
   return f;
 }
