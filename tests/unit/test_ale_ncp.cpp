@@ -159,14 +159,15 @@ TEST(AleTerms, ForceLoopAddsThemWithTheShiftingVelocity) {
 // -grad P / rho = -G / rho0. Particles of type interior whose Shepard sum (computed here, all pairs) exceeds 0.95
 // take the non-conservative form, which is exact to float round-off (bound 1e-4 of |G|/rho0: float sums of ~30
 // terms and a float 2x2 inverse); there the symmetric form is not first-order consistent and misses by more
-// than 1 %. Particles marked as surface, or poorly supported (the cloud's edges), keep the symmetric form:
-// their acceleration equals the symmetric loop's.
+// than 1 %. Particles marked as surface or as touching a wall, or poorly supported (the cloud's edges), keep
+// the symmetric form: their acceleration equals the symmetric loop's.
 TEST(NonConservativePressure, ExactForLinearPressureOnIrregularCloud) {
   Patch p = testing::lattice_patch(30, kDp, 2, 0.15, 23, kH);
   const Vec3d grad(3000, 0, -9810);
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     p.press[i] = real(2e4 + dot(grad, p.pos[i]));
     p.surface[i].type = p.pos[i].x > 0.25 ? kSurface : kInterior;  // a band that must keep the symmetric form
+    p.surface[i].touches_wall = p.pos[i].z < 0.05;                  // and one as if next to a wall
   }
   compute_forces(terms(), p.cells, p.in(), p.out());
   const std::vector<Vec3f> symmetric = p.ace;
@@ -183,7 +184,7 @@ TEST(NonConservativePressure, ExactForLinearPressureOnIrregularCloud) {
       const double d = norm(p.pos[a] - p.pos[b]);
       if (b != a && d <= 2 * kH) shepard += kDp * kDp * w.w(real(d));
     }
-    if (p.surface[a].type == kInterior && shepard > 0.95) {
+    if (p.surface[a].type == kInterior && !p.surface[a].touches_wall && shepard > 0.95) {
       EXPECT_NEAR(p.ace[a].x, -grad.x / kRho0, 1e-4 * g);
       EXPECT_NEAR(p.ace[a].z, -grad.z / kRho0, 1e-4 * g);
       worst_symmetric = std::max(worst_symmetric, double(norm(symmetric[a] - Vec3f(grad * (-1 / kRho0)))));

@@ -2,7 +2,7 @@
 // pressure formulation"; DualSPHysics ShiftAdvNCPress, reference §5.4). XML key: ShiftAdvNCPress=1 (needs
 // advanced shifting and its ALE terms).
 //
-//   interior particles (free-surface type 0, Shepard sum > 0.95, L_a invertible):
+//   interior particles (free-surface type 0, no wall neighbour, Shepard sum > 0.95, L_a invertible):
 //     (du_a/dt)_P = -(1/rho_a) L_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab           first-order consistent
 //   all others (surface, near-surface, isolated, poorly supported):
 //     (du_a/dt)_P = -sum_b m_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab             symmetric (pressure_gradient.hpp)
@@ -12,6 +12,11 @@
 // wall neighbours, with the wall pressures of the DBC particles. The difference form is not antisymmetric
 // in a, b, so it does not conserve momentum; near the surface the support is cut (and nothing there says
 // P = 0 beyond it), which is why those particles keep the symmetric form.
+// Particles with a wall neighbour keep the symmetric form too (a deviation from DualSPHysics, which uses its
+// free-surface type alone): with dynamic boundary particles the wall force *is* the symmetric pressure sum
+// (P_a + P_b) over the wall particles, which repels at equal pressures; the difference form has no such
+// force, and on PistonWaves (dp 0.015, h/dp 1.5 and 1.3, 12 s, GPU) fluid got behind the piston and the end
+// wall and left the density range (2 and 21 particles, all within 2h of a vertical wall, at 5-19 m/s).
 // A singular L (|det| <= 1e-3; L = I in a full support) falls back to the symmetric form (DualSPHysics
 // divides without a check). L is symmetric here because grad W is parallel to x_ab.
 #pragma once
@@ -19,6 +24,7 @@
 
 #include "shoal/core/mat3.hpp"
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/free_surface.hpp"
 
 namespace shoal {
 
@@ -73,6 +79,9 @@ struct NonConservativePressure {
     if (two_d) out.y = 0;
     return true;
   }
+
+  // Whether a particle's free-surface state admits the difference form: interior, and no wall in its support.
+  SHOAL_HD static bool interior(const SurfaceState& s) { return s.type == kInterior && !s.touches_wall; }
 
   SHOAL_HD bool uses_difference_form(const NcPressureAccum& s, bool interior, real volume_a) const {
     return interior && s.shepard + w0 * volume_a > shepard_min;

@@ -51,7 +51,7 @@ struct PairSide {
   Vec3f shift;  // advanced shifting's displacement of a (ALE terms only)
   real rho = 0, press = 0, inv_rho = 0, tensile = 0, psi = 0;
   bool fluid = true;
-  bool interior = false;  // free-surface type 0 (non-conservative pressure only)
+  bool interior = false;  // takes the non-conservative pressure (NonConservativePressure::interior)
 };
 
 // Running sums of particle a over its neighbours; the sums of a term that is off are empty.
@@ -97,7 +97,7 @@ SHOAL_HD inline PairSide make_side(const Terms& t, const InteractionInput& in, s
   s.fluid = in.type[a] == kFluid;
   s.psi = psi_of<Terms>(in, a);
   s.shift = shift_of<Terms>(in, a);
-  if constexpr (Terms::PressureType::active) s.interior = in.surface[a].type == kInterior;
+  if constexpr (Terms::PressureType::active) s.interior = NonConservativePressure::interior(in.surface[a]);
   if constexpr (Terms::KernelType::has_tensile_correction) s.tensile = Terms::KernelType::tensile_r(s.press, s.rho);
   (void)t;
   return s;
