@@ -67,10 +67,22 @@ def test_piston_metrics_on_synthetic_gauges(tmp_path):
     assert m["height_decay"] == pytest.approx(0.12 / 0.15, abs=2e-3)
 
 
-def test_refuses_presets_that_need_missing_terms(tmp_path):
+def test_refuses_unknown_presets(tmp_path):
     with pytest.raises(SystemExit):
         convergence.main([os.path.join(ROOT, "cases", "StillWater2D.xml"), "--dp", "0.05", "--formulations",
-                          "adv-ale", "-o", str(tmp_path)])
+                          "adv-ale-typo", "-o", str(tmp_path)])
+
+
+def test_every_preset_names_only_known_parameters():
+    # The presets are --set overrides: each key must be a parameter of `shoal params` (ALE and NC pressure
+    # included, now that they exist), so that a batch does not fail on its first run.
+    keys = set(subprocess.run([shoal_binary(), "params"], capture_output=True, text=True).stdout.split()) \
+        if shoal_binary() else None
+    if keys is None:
+        pytest.skip("no shoal binary")
+    for name, preset in convergence.load_presets().items():
+        for k in preset.get("set", {}):
+            assert k in keys, f"preset {name}: unknown parameter {k}"
 
 
 def shoal_binary():
