@@ -68,11 +68,17 @@ std::vector<ParamDef> build_table() {
        "1: write the free-surface type (0 interior, 1 near, 2 surface, 3 isolated) and normal of advanced shifting "
        "to the particle output.", {}},
       {"ShiftAdvCoef", P::Real, "-0.01", -1, 0, "-", "A of advanced shifting: dx = A h min(h, d_fs) s (negative).", {}},
-      {"ShiftAdvALE", P::Int, "0", 0, 1, "-",
-       "1: ALE corrective terms of advanced shifting in continuity and momentum (Antuono et al. 2021).", {}},
+      {"ShiftAdvALE", P::Int, "0", 0, 2, "-",
+       "ALE corrective terms of advanced shifting in continuity and momentum (Antuono et al. 2021): 1 the seed's "
+       "form (div u-hat in difference form, as DualSPHysics), 2 the paired form (every divergence with the same "
+       "symmetric operator: consistent, no O(c0/h) error at the surface; docs/formulation.md).", {}},
       {"ShiftAdvNCPress", P::Int, "0", 0, 1, "-",
        "1: non-conservative (first-order consistent) pressure gradient for interior particles (Michel et al. 2023); "
-       "needs Shifting=advanced and ShiftAdvALE=1.", {}},
+       "needs Shifting=advanced and ShiftAdvALE=1 or 2.", {}},
+      {"ShiftAdvNCPressWalls", P::Enum, "symmetric", 0, kInf, "-",
+       "Pressure form of interior particles with a wall neighbour under ShiftAdvNCPress=1: symmetric (Shoal's rule: "
+       "the DBC wall force is the symmetric sum) or difference (as DualSPHysics: the free-surface type alone decides).",
+       {{"symmetric", 0}, {"difference", 1}}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},
       {"TimeOut", P::Real, "", 1e-7, 1e7, "s", "Interval between particle outputs.", {}},

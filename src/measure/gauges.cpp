@@ -14,79 +14,102 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Distances between a particle and a gauge point take the nearest periodic image (where the domain is periodic).
-double horizontal_dist2(const Vec3d& a, const Vec3d& b, const Constants& c) {
-  const Vec3d d = c.periodic.nearest(a - b);
-  const double dx = d.x, dy = c.dim == 3 ? d.y : 0.0;
-  return dx * dx + dy * dy;
+double elevation_threshold(const GaugeSpec& g, const Constants& c) {
+  return g.threshold > 0 ? g.threshold : (c.dim == 2 ? 0.4 : 0.5);
 }
 
-std::vector<double> elevation(const GaugeSpec& g, const Constants& c, const Particles& p) {
-  const WendlandC2 w(c.h, c.dim);
-  const double support = c.support(), s2 = support * support;
-  const double dz = g.dz > 0 ? g.dz : 0.25 * c.dp;
-  const double threshold = g.threshold > 0 ? g.threshold : (c.dim == 2 ? 0.4 : 0.5);
-  std::vector<std::size_t> near;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.type[i] == kFluid && horizontal_dist2(p.pos[i], g.point, c) <= s2 && p.pos[i].z >= g.zmin - support &&
-        p.pos[i].z <= g.zmax + support)
-      near.push_back(i);
-  const auto kernel_sum = [&](double z) {
-    const Vec3d x(g.point.x, g.point.y, z);
-    double s = 0;
-    for (auto i : near) {
-      const double r2 = norm2(c.periodic.nearest(p.pos[i] - x));
-      if (r2 <= s2) s += c.mass_fluid / p.rho[i] * w.w(real(std::sqrt(r2)));
-    }
-    return s;
-  };
-  const long n = long(std::floor((g.zmax - g.zmin) / dz)) + 1;
-  double prev = kernel_sum(g.zmin);
+// The surface on the line: the first sample where the kernel sum drops below the threshold after having been
+// at or above it, linearly interpolated between that sample and the one before; zmax if it never drops, zmin
+// if the line is dry.
+double elevation_from_sums(const GaugeSpec& g, const GaugeProbe& p, const double* sums, double threshold) {
+  double prev = sums[0];
   bool wet = prev >= threshold;
-  for (long i = 1; i < n; ++i) {
-    const double z = g.zmin + i * dz, s = kernel_sum(z);
-    if (wet && s < threshold) {
-      const double zp = z - dz;
-      return {zp + dz * (prev - threshold) / (prev - s)};
-    }
+  for (int k = 1; k < p.samples; ++k) {
+    const double s = sums[k * kProbeSums];
+    if (wet && s < threshold) return g.zmin + (k - 1) * p.dz + p.dz * (prev - threshold) / (prev - s);
     wet = wet || s >= threshold;
     prev = s;
   }
-  return {wet ? g.zmax : g.zmin};
-}
-
-// Shepard interpolation of velocity (3 values) or pressure (1) at a point, plus the kernel sum.
-std::vector<double> point_value(const GaugeSpec& g, const Constants& c, const Particles& p, bool velocity) {
-  const WendlandC2 w(c.h, c.dim);
-  const TaitEos eos(c.rho0, c.gamma, c.c0, c.background_pressure);
-  const double s2 = c.support() * c.support();
-  double sum = 0, vx = 0, vy = 0, vz = 0, pr = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.type[i] != kFluid) continue;
-    const double r2 = norm2(c.periodic.nearest(p.pos[i] - g.point));
-    if (r2 > s2) continue;
-    const double k = c.mass_fluid / p.rho[i] * w.w(real(std::sqrt(r2)));
-    sum += k;
-    if (velocity) { vx += k * p.vel[i].x; vy += k * p.vel[i].y; vz += k * p.vel[i].z; }
-    else pr += k * eos.pressure(p.rho[i]);
-  }
-  if (velocity) {
-    if (sum <= 0) return {0, 0, 0, 0};
-    return {vx / sum, vy / sum, vz / sum, sum};
-  }
-  return {sum >= 0.5 ? pr / sum : kNaN, sum};
-}
-
-std::vector<double> max_z(const GaugeSpec& g, const Constants& c, const Particles& p) {
-  const double d = g.distlimit > 0 ? g.distlimit : c.support();
-  double top = kNaN;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.type[i] == kFluid && horizontal_dist2(p.pos[i], g.point, c) <= d * d && !(p.pos[i].z <= top))
-      top = p.pos[i].z;
-  return {top};
+  return wet ? g.zmax : g.zmin;
 }
 
 }  // namespace
+
+ProbeContext make_probe_context(const Constants& c) {
+  ProbeContext x;
+  x.w = WendlandC2(c.h, c.dim);
+  x.eos = TaitEos(c.rho0, c.gamma, c.c0, c.background_pressure);
+  x.periodic = c.periodic;
+  x.mass = c.mass_fluid;
+  x.support2 = c.support() * c.support();
+  x.three_d = c.dim == 3;
+  return x;
+}
+
+GaugeProbe make_probe(const GaugeSpec& g, const Constants& c) {
+  GaugeProbe p;
+  p.point = g.point;
+  const double support = c.support();
+  p.reach2 = support * support;
+  p.zlo = -std::numeric_limits<double>::infinity();
+  p.zhi = std::numeric_limits<double>::infinity();
+  switch (g.kind) {
+    case GaugeSpec::Kind::Elevation:
+      p.kind = kProbeElevation;
+      p.zmin = g.zmin;
+      p.dz = g.dz > 0 ? g.dz : 0.25 * c.dp;
+      p.samples = int(std::floor((g.zmax - g.zmin) / p.dz)) + 1;
+      p.zlo = g.zmin - support;
+      p.zhi = g.zmax + support;
+      break;
+    case GaugeSpec::Kind::Velocity: p.kind = kProbeVelocity; break;
+    case GaugeSpec::Kind::Pressure: p.kind = kProbePressure; break;
+    case GaugeSpec::Kind::MaxZ: {
+      p.kind = kProbeMaxZ;
+      const double d = g.distlimit > 0 ? g.distlimit : support;
+      p.reach2 = d * d;
+      break;
+    }
+  }
+  return p;
+}
+
+std::size_t probe_sum_count(const std::vector<GaugeProbe>& probes) {
+  std::size_t n = 0;
+  for (const auto& p : probes) n += std::size_t(p.samples) * kProbeSums;
+  return n;
+}
+
+void accumulate_probes(const std::vector<GaugeProbe>& probes, const ProbeContext& c, const Vec3d* pos,
+                       const Vec3f* vel, const real* rho, const std::uint8_t* type, std::size_t n,
+                       std::vector<double>& sums) {
+  sums.assign(probe_sum_count(probes), 0);
+  std::vector<std::size_t> near;
+  std::size_t offset = 0;
+  for (const auto& g : probes) {
+    near.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (type[i] == kFluid && probe_selects(g, c, pos[i])) near.push_back(i);
+    for (int k = 0; k < g.samples; ++k) {
+      double* s = sums.data() + offset + std::size_t(k) * kProbeSums;
+      probe_start(g, s);
+      for (auto i : near) probe_add(g, k, c, pos[i], vel[i], rho[i], s);
+    }
+    offset += std::size_t(g.samples) * kProbeSums;
+  }
+}
+
+std::vector<double> probe_row(const GaugeSpec& g, const GaugeProbe& p, const Constants& c, const double* sums) {
+  switch (g.kind) {
+    case GaugeSpec::Kind::Elevation: return {elevation_from_sums(g, p, sums, elevation_threshold(g, c))};
+    case GaugeSpec::Kind::Velocity:
+      if (sums[0] <= 0) return {0, 0, 0, 0};
+      return {sums[1] / sums[0], sums[2] / sums[0], sums[3] / sums[0], sums[0]};
+    case GaugeSpec::Kind::Pressure: return {sums[0] >= 0.5 ? sums[1] / sums[0] : kNaN, sums[0]};
+    case GaugeSpec::Kind::MaxZ: return {sums[0]};
+  }
+  return {};
+}
 
 std::vector<std::string> GaugeRecorder::columns(GaugeSpec::Kind kind) {
   switch (kind) {
@@ -99,17 +122,15 @@ std::vector<std::string> GaugeRecorder::columns(GaugeSpec::Kind kind) {
 }
 
 std::vector<double> GaugeRecorder::evaluate(const GaugeSpec& g, const Constants& c, const Particles& p) {
-  switch (g.kind) {
-    case GaugeSpec::Kind::Elevation: return elevation(g, c, p);
-    case GaugeSpec::Kind::Velocity: return point_value(g, c, p, true);
-    case GaugeSpec::Kind::Pressure: return point_value(g, c, p, false);
-    case GaugeSpec::Kind::MaxZ: return max_z(g, c, p);
-  }
-  return {};
+  const std::vector<GaugeProbe> probe{make_probe(g, c)};
+  std::vector<double> sums;
+  accumulate_probes(probe, make_probe_context(c), p.pos.data(), p.vel.data(), p.rho.data(), p.type.data(), p.size(),
+                    sums);
+  return probe_row(g, probe[0], c, sums.data());
 }
 
 GaugeRecorder::GaugeRecorder(const GaugeSet& set, const Constants& c, const std::string& dir)
-    : constants_(c), interval_(set.interval) {
+    : constants_(c), context_(make_probe_context(c)), interval_(set.interval) {
   if (!dir.empty() && !set.gauges.empty()) make_directories(dir + "/gauges");
   for (const auto& spec : set.gauges) {
     Gauge g;
@@ -123,16 +144,21 @@ GaugeRecorder::GaugeRecorder(const GaugeSet& set, const Constants& c, const std:
       *g.file << "\n" << std::flush;
       g.file->precision(9);
     }
+    probes_.push_back(make_probe(spec, c));
     gauges_.push_back(std::move(g));
   }
 }
 
-void GaugeRecorder::sample(double t, const Particles& p) {
-  for (auto& g : gauges_) {
-    std::vector<double> row = evaluate(g.spec, constants_, p);
+void GaugeRecorder::record(double t, const std::vector<double>& sums) {
+  if (sums.size() != probe_sum_count(probes_)) throw std::logic_error("gauge sums of the wrong size");
+  std::size_t offset = 0;
+  for (std::size_t i = 0; i < gauges_.size(); ++i) {
+    auto& g = gauges_[i];
+    std::vector<double> row = probe_row(g.spec, probes_[i], constants_, sums.data() + offset);
+    offset += std::size_t(probes_[i].samples) * kProbeSums;
     row.insert(row.begin(), t);
     if (g.file) {
-      for (std::size_t i = 0; i < row.size(); ++i) *g.file << (i ? "," : "") << row[i];
+      for (std::size_t k = 0; k < row.size(); ++k) *g.file << (k ? "," : "") << row[k];
       *g.file << "\n" << std::flush;
     }
     g.rows.push_back(std::move(row));

@@ -9,6 +9,8 @@
 //    velocity gauge does not normalise; normalising keeps the value right near the surface). Pressure
 //    needs a kernel sum of at least 0.5 (MeasureTool's kclimit), otherwise the row says nan.
 //  - maxz: the highest fluid particle within distlimit (default 2h) of a vertical line.
+// The sums behind each value are measure/gauge_probe.hpp's, computed by the backend where the particles are
+// (Backend::gauge_sums; on the GPU only the sums come back), the rows here from them.
 #pragma once
 #include <fstream>
 #include <memory>
@@ -16,10 +18,23 @@
 #include <vector>
 
 #include "case/case_spec.hpp"
+#include "measure/gauge_probe.hpp"
 #include "solver/particles.hpp"
 #include "solver/setup.hpp"
 
 namespace shoal {
+
+ProbeContext make_probe_context(const Constants& c);
+GaugeProbe make_probe(const GaugeSpec& g, const Constants& c);
+// Number of accumulators of a set of probes (samples x kProbeSums, probe after probe).
+std::size_t probe_sum_count(const std::vector<GaugeProbe>& probes);
+// The accumulators of every probe over the fluid particles of n arrays (the host loop; the CUDA backend runs the
+// same gauge_probe.hpp functions in its kernels).
+void accumulate_probes(const std::vector<GaugeProbe>& probes, const ProbeContext& c, const Vec3d* pos,
+                       const Vec3f* vel, const real* rho, const std::uint8_t* type, std::size_t n,
+                       std::vector<double>& sums);
+// The CSV row of a gauge (without the time) from its probe's accumulators.
+std::vector<double> probe_row(const GaugeSpec& g, const GaugeProbe& p, const Constants& c, const double* sums);
 
 class GaugeRecorder {
  public:
@@ -27,7 +42,10 @@ class GaugeRecorder {
   GaugeRecorder(const GaugeSet& set, const Constants& c, const std::string& dir);
   bool empty() const { return gauges_.empty(); }
   bool due(double t) const { return !gauges_.empty() && t >= next_ * (1 - 1e-12); }
-  void sample(double t, const Particles& p);
+  // Writes a row per gauge from the accumulators a backend computed for probes() (Backend::gauge_sums).
+  void record(double t, const std::vector<double>& sums);
+  const std::vector<GaugeProbe>& probes() const { return probes_; }
+  const ProbeContext& context() const { return context_; }
   std::size_t size() const { return gauges_.size(); }
   const std::string& name(std::size_t g) const { return gauges_[g].spec.name; }
   const std::vector<std::vector<double>>& rows(std::size_t g) const { return gauges_[g].rows; }
@@ -42,7 +60,9 @@ class GaugeRecorder {
     std::vector<std::vector<double>> rows;
   };
   std::vector<Gauge> gauges_;
+  std::vector<GaugeProbe> probes_;
   Constants constants_;
+  ProbeContext context_;
   double interval_ = 0, next_ = 0;
 };
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "measure/gauge_probe.hpp"
 #include "shoal/physics/time_step.hpp"
 #include "solver/particles.hpp"
 #include "solver/setup.hpp"
@@ -70,6 +71,9 @@ class Backend {
   virtual void move_bodies(const std::vector<Vec3d>& displacement, const std::vector<Vec3d>& velocity) = 0;
   // Damping zones of the setup, applied to fluid velocities once per step.
   virtual void apply_damping(double dt) = 0;
+  // Gauges: the accumulators of the probes (measure/gauge_probe.hpp) at the current state, summed where the
+  // particles live (probe after probe, samples x kProbeSums each); only these numbers leave the device.
+  virtual void gauge_sums(const std::vector<GaugeProbe>& probes, const ProbeContext& c, std::vector<double>& sums) = 0;
   // Puts back the state from before the last step (after a failure, so that it can be written).
   virtual void rewind_last_step() = 0;
   // Runs `repeats` interactions on the current state and times their parts (for bench/, not the solver).

@@ -93,15 +93,17 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   if (f.advanced_shifting() && f.step == StepAlgorithm::Verlet)
     fail("Shifting", "advanced shifting needs the Symplectic scheme (its free-surface pass runs at the predictor)",
          "set StepAlgorithm=symplectic");
-  f.shift_adv_ale = p.integer("ShiftAdvALE") == 1;
+  f.shift_adv_ale = p.integer("ShiftAdvALE") >= 1;
+  f.shift_adv_ale_paired = p.integer("ShiftAdvALE") == 2;
   f.shift_adv_ncpress = p.integer("ShiftAdvNCPress") == 1;
+  f.ncpress_symmetric_at_walls = p.integer("ShiftAdvNCPressWalls") == 0;
   if (f.shift_adv_ale && !f.advanced_shifting())
     fail("ShiftAdvALE", "the ALE terms correct advanced shifting's displacement and need it", "set Shifting=advanced");
   if (f.shift_adv_ncpress && !(f.advanced_shifting() && f.shift_adv_ale))
     fail("ShiftAdvNCPress",
          "non-conservative pressure needs advanced shifting with its ALE terms (its interior particles come from the "
          "free-surface detection; the formulation is not meant to run without the ALE terms, Michel et al. 2023)",
-         "set Shifting=advanced and ShiftAdvALE=1");
+         "set Shifting=advanced and ShiftAdvALE=1 or 2");
   f.div_clean_kp = p.number("DivCleanKp");
   if (f.divergence_cleaning() && f.step == StepAlgorithm::Verlet)
     fail("DivCleanKp", "divergence cleaning needs the Symplectic scheme (psi is integrated like the density there)",

@@ -37,6 +37,8 @@ struct Formulation {
   int shifting = 0;  // 0 none, 1 ignore walls, 2 ignore fixed walls, 3 full, 4 advanced
   double shift_adv_coef = -0.01;
   bool shift_adv_ale = false;      // ALE corrective terms (advanced shifting only)
+  bool shift_adv_ale_paired = false;  // their paired form (ShiftAdvALE=2, shoal/physics/ale.hpp)
+  bool ncpress_symmetric_at_walls = true;  // ShiftAdvNCPressWalls (non_conservative_pressure.hpp)
   bool shift_adv_ncpress = false;  // non-conservative pressure (advanced shifting + ALE only)
   bool advanced_shifting() const { return shifting == 4; }
   double shift_coef = -2, shift_tfs = 0;

@@ -124,6 +124,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
 
   long last_written = -1;
   GaugeRecorder gauges(spec_.gauges, c, files ? opt.out_dir : "");
+  std::vector<double> gauge_sums;
   std::vector<Vec3d> body_disp(spec_.motions.size()), body_vel(spec_.motions.size());
   const auto move_bodies = [&](double t) {
     if (spec_.motions.empty()) return;
@@ -136,8 +137,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
   };
   const auto sample_gauges = [&](double t) {
     if (!gauges.due(t)) return;
-    backend_->download(current_);
-    gauges.sample(t, current_);
+    backend_->gauge_sums(gauges.probes(), gauges.context(), gauge_sums);
+    gauges.record(t, gauge_sums);
   };
   for (const auto& m : spec_.motions)
     for (const auto& w : motion_warnings(m)) log.line(w);

@@ -17,6 +17,7 @@
 
 #include "backends/cuda/gpu_cell_list.cuh"
 #include "case/loader.hpp"
+#include "measure/gauges.hpp"
 #include "neighbours/cell_list.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
@@ -214,6 +215,55 @@ using testing::read_csv;
 
 // PistonWaves (shipped case, dp 0.03) for 8 s — the first waves pass every gauge — on both backends: each
 // elevation gauge agrees within 1 % of H = 0.15 m at every sample (the criterion).
+// Gauges on the device (Backend::gauge_sums: the probes' sums are computed where the particles are, only they
+// come back) against the host formulas (GaugeRecorder::evaluate, measure/gauge_probe.hpp) on the very state the
+// device had: the 2D dam break on the GPU with one gauge of each kind, sampled at every output step, each
+// row compared with the host's evaluation of the particles downloaded at that step. The two sum the same
+// values in another order (the device lists fill by atomics) with the same float kernel: bound 1e-5 relative
+// (+1e-9 absolute). The maxz gauge's reach takes every fluid particle (5,000 > the device list's first
+// capacity of 1,024), so the list growth runs too.
+TEST(CudaBackend, GaugeSumsOnTheDeviceMatchTheHostFormulas) {
+  SKIP_WITHOUT_GPU();
+  const fs::path dir = fs::temp_directory_path() / ("shoal_cuda_gauges_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string xml =
+      "<case name=\"GaugeCheck\" dim=\"2\"><parameters><parameter key=\"dp\" value=\"0.02\"/>"
+      "<parameter key=\"Visco\" value=\"0.02\"/><parameter key=\"TimeMax\" value=\"0.4\"/>"
+      "<parameter key=\"TimeOut\" value=\"0.05\"/></parameters>"
+      "<geometry><domain min=\"-0.1 -0.1\" max=\"4.1 3.5\"/><tank min=\"0 0\" max=\"4 3\" layers=\"3\"/>"
+      "<fluid min=\"0 0\" max=\"1 2\"/></geometry><gauges interval=\"0.05\">"
+      "<elevation name=\"eta\" x=\"0.5\" zmin=\"0.5\" zmax=\"2.5\"/><velocity name=\"vel\" point=\"0.8 0.3\"/>"
+      "<pressure name=\"press\" point=\"0.1 0.05\"/><maxz name=\"top\" x=\"1\" distlimit=\"5\"/></gauges></case>";
+  const std::string file = (dir / "gauges.xml").string();
+  std::ofstream(file) << xml;
+  Simulation sim(load_case(file, {{"backend", "cuda"}}));
+  const CaseSpec spec = load_case(file);
+  std::vector<std::pair<double, Particles>> states;
+  RunOptions opt;
+  opt.out_dir = (dir / "run").string();
+  opt.quiet = true;
+  opt.on_output = [&](double t, long, const Particles& p) { states.emplace_back(t, p); };
+  ASSERT_EQ(sim.run(opt).status, "finished");
+  int compared = 0;
+  for (const auto& g : spec.gauges.gauges) {
+    const auto rows = read_csv(dir / "run" / "gauges" / (g.name + ".csv"));
+    for (const auto& [t, p] : states) {
+      const auto row = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return std::abs(r[0] - t) <= 1e-8 * (1 + t); });  // CSV: 9 digits
+      ASSERT_NE(row, rows.end()) << g.name << " has no row at t = " << t;
+      const std::vector<double> host = GaugeRecorder::evaluate(g, sim.setup().constants, p);
+      ASSERT_EQ(row->size(), host.size() + 1) << g.name;
+      for (std::size_t k = 0; k < host.size(); ++k) {
+        if (std::isnan(host[k])) { EXPECT_TRUE(std::isnan((*row)[k + 1])) << g.name; continue; }
+        EXPECT_NEAR((*row)[k + 1], host[k], 1e-5 * std::abs(host[k]) + 1e-9) << g.name << " column " << k << " t " << t;
+      }
+      ++compared;
+    }
+  }
+  std::printf("device gauges: %d rows of 4 gauges equal the host formulas\n", compared);
+  EXPECT_GE(compared, 4 * 8);
+  fs::remove_all(dir);
+}
+
 TEST(CudaBackend, PistonWaveGaugesMatchCpu) {
   SKIP_WITHOUT_GPU();
   const fs::path base = fs::temp_directory_path() / ("shoal_cuda_piston_" + std::to_string(::getpid()));

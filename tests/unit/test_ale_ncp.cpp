@@ -41,9 +41,16 @@ std::vector<AleAccum> ale_sums(const Patch& p) {
       const real d = norm(r);
       if (b == a || d > 2 * kH) continue;
       const real volume_b = real(kMass) / p.rho[b];
-      ale.pair(sums[a], volume_b, p.rho[b], p.vel[b], p.shift_disp[a], p.shift_disp[b], r * w.grad_factor(d));
+      ale.pair(sums[a], volume_b, p.rho[a], p.rho[b], p.vel[a], p.vel[b], p.shift_disp[a], p.shift_disp[b],
+               r * w.grad_factor(d));
     }
   return sums;
+}
+
+AleCorrection ale_form(bool paired) {
+  AleCorrection ale;
+  ale.paired = paired;
+  return ale;
 }
 
 void randomise(Patch& p, unsigned seed) {
@@ -71,7 +78,7 @@ TEST(AleTerms, SymmetricPartsConserveMassAndMomentum) {
     const double volume = kMass / p.rho[a];
     const double flux = volume * AleCorrection::mass_flux(sums[a], p.rho[a]);
     mass += flux;
-    mass_scale += std::abs(volume * p.rho[a] * sums[a].s_a) + std::abs(volume * sums[a].m);
+    mass_scale += std::abs(volume * p.rho[a] * sums[a].s_a) + std::abs(volume * p.rho[a] * sums[a].s_b);
     const double d = volume * p.rho[a] * AleCorrection::shift_divergence(sums[a]);
     div += d;
     div_scale += std::abs(d);
@@ -93,7 +100,7 @@ TEST(AleTerms, SymmetricPartsConserveMassAndMomentum) {
 // test_terms.cpp); bound 2 % of the expected magnitude. (At uniform number density a density that varies
 // would not be a fluid state: V_b = m/rho_b would no longer tile the space, and the symmetric sum is not
 // consistent then; that is why the density is uniform here.)
-TEST(AleTerms, DiscretiseTheTransportDerivatives) {
+TEST(AleTerms, BothFormsDiscretiseTheTransportDerivatives) {
   Patch p = testing::lattice_patch(30, kDp, 2, 0.0, 1, kH);
   const double alpha = 2, beta = -3, c = 0.3, d = 0.2, lambda = 1.5, mu = -0.5;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
@@ -110,48 +117,93 @@ TEST(AleTerms, DiscretiseTheTransportDerivatives) {
     if (x.x < 3 * kH || x.x > 0.3 - 3 * kH || x.z < 3 * kH || x.z > 0.3 - 3 * kH) continue;
     EXPECT_NEAR(AleCorrection::mass_flux(sums[i], p.rho[i]), kRho0 * div, 0.02 * kRho0 * std::abs(div));
     EXPECT_NEAR(AleCorrection::shift_divergence(sums[i]), div, 0.02 * std::abs(div));
-    EXPECT_NEAR(AleCorrection::density_rate(sums[i], p.rho[i]), 0, 0.02 * kRho0 * std::abs(div));
-    const Vec3f ace = AleCorrection::acceleration(sums[i], real(1) / p.rho[i], p.vel[i]);
-    const Vec3f shift = p.shift_disp[i];
-    const double ex = shift.z * alpha, ez = shift.x * beta;
-    const double scale = std::max(std::abs(ex), std::abs(ez));
-    EXPECT_NEAR(ace.x, ex, 0.02 * scale);
-    EXPECT_NEAR(ace.z, ez, 0.02 * scale);
+    EXPECT_NEAR(AleCorrection::shift_divergence_symmetric(sums[i]), div, 0.02 * std::abs(div));
+    for (bool paired : {false, true}) {
+      const AleCorrection ale = ale_form(paired);
+      EXPECT_NEAR(ale.density_rate(sums[i], p.rho[i]), 0, 0.02 * kRho0 * std::abs(div)) << "paired " << paired;
+      const Vec3f ace = ale.acceleration(sums[i], real(1) / p.rho[i], p.vel[i]);
+      const Vec3f shift = p.shift_disp[i];
+      const double ex = shift.z * alpha, ez = shift.x * beta;
+      const double scale = std::max(std::abs(ex), std::abs(ez));
+      EXPECT_NEAR(ace.x, ex, 0.02 * scale) << "paired " << paired;
+      EXPECT_NEAR(ace.z, ez, 0.02 * scale) << "paired " << paired;
+    }
     ++checked;
   }
   EXPECT_GT(checked, 100);
+}
+
+// Where the support is cut (the edges of a patch: a free surface), with û along grad C as shifting makes it
+// (û_a = A h^2 grad C_a, grad C_a = sum_b V_b grad W) and uniform density, the continuum ALE density rate
+// û . grad rho is zero. The paired form (ShiftAdvALE=2) gives zero up to float round-off of its sums (its pair
+// terms carry rho_b - rho_a; bound 1e-5 of the seed's largest value); the seed's form gives 2 rho_a û_a . grad C_a
+// (its symmetric operators' zeroth-order error) to 1e-4 relative — the O(c0/h) term that makes dynamic cases
+// noisy with it (docs/stability.md). Control: that value is large at the edge (above rho0 |û|_max / h / 10).
+TEST(AleTerms, PairedFormHasNoZerothOrderErrorAtASurface) {
+  Patch p = testing::lattice_patch(20, kDp, 2, 0.1, 41, kH);
+  const WendlandC2 w(kH, 2);
+  std::vector<Vec3f> grad_c(p.pos.size());
+  for (std::size_t a = 0; a < p.pos.size(); ++a)
+    for (std::size_t b = 0; b < p.pos.size(); ++b) {
+      const Vec3f r(p.pos[a] - p.pos[b]);
+      const real d = norm(r);
+      if (b != a && d <= 2 * kH) grad_c[a] += r * (w.grad_factor(d) * real(kDp * kDp));
+    }
+  double shift_max = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    p.rho[i] = real(kRho0);
+    p.vel[i] = Vec3f();
+    p.shift_disp[i] = grad_c[i] * real(-0.01 * kH * kH);
+    shift_max = std::max(shift_max, double(norm(p.shift_disp[i])));
+  }
+  const std::vector<AleAccum> sums = ale_sums(p);
+  double worst_seed = 0, worst_paired = 0;
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const double expected_seed = 2 * kRho0 * dot(Vec3d(p.shift_disp[i]), Vec3d(grad_c[i]));
+    EXPECT_NEAR(ale_form(false).density_rate(sums[i], p.rho[i]), expected_seed, 1e-4 * std::abs(expected_seed) + 1e-9);
+    worst_seed = std::max(worst_seed, std::abs(expected_seed));
+    worst_paired = std::max(worst_paired, double(std::abs(ale_form(true).density_rate(sums[i], p.rho[i]))));
+  }
+  EXPECT_LT(worst_paired, 1e-5 * worst_seed);
+  EXPECT_GT(worst_seed, 0.1 * kRho0 * shift_max / kH) << "the control: the seed's error must be visible at the edge";
 }
 
 // The force loop adds exactly the ALE terms, with û = displacement / dt, on fluid particles, next to walls
 // too (the lowest three rows fixed walls, unshifted): loop(ALE) - loop(without) = the all-pairs sums / dt, to
 // float round-off (1e-4 of the largest term). P = 0 and no viscosity, so nothing else differs.
 TEST(AleTerms, ForceLoopAddsThemWithTheShiftingVelocity) {
-  Patch p = testing::lattice_patch(24, kDp, 2, 0.2, 5, kH);
-  std::vector<std::uint8_t> type(p.pos.size(), kFluid);
-  for (std::size_t i = 0; i < p.pos.size(); ++i)
-    if (p.pos[i].z < 3 * kDp) type[i] = kFixedBound;
-  p.place(std::vector<Vec3d>(p.pos), type);
-  randomise(p, 9);
-  p.inv_dt = real(1 / 2e-4);
-  compute_forces(terms(), p.cells, p.in(), p.out());
-  const std::vector<Vec3f> ace0 = p.ace;
-  const std::vector<real> drho0 = p.drho;
-  compute_forces(terms<AleCorrection>(), p.cells, p.in(), p.out());
-  const std::vector<AleAccum> sums = ale_sums(p);
-  double big = 0;
-  for (std::size_t i = 0; i < p.pos.size(); ++i)
-    if (p.type[i] == kFluid) big = std::max(big, double(norm(AleCorrection::acceleration(sums[i], 1 / p.rho[i], p.vel[i]))));
-  big *= p.inv_dt;
-  for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    if (p.type[i] != kFluid) {
-      EXPECT_EQ(p.drho[i], drho0[i]) << "walls get no ALE terms";
-      continue;
+  for (bool paired : {false, true}) {
+    Patch p = testing::lattice_patch(24, kDp, 2, 0.2, 5, kH);
+    std::vector<std::uint8_t> type(p.pos.size(), kFluid);
+    for (std::size_t i = 0; i < p.pos.size(); ++i)
+      if (p.pos[i].z < 3 * kDp) type[i] = kFixedBound;
+    p.place(std::vector<Vec3d>(p.pos), type);
+    randomise(p, 9);
+    p.inv_dt = real(1 / 2e-4);
+    compute_forces(terms(), p.cells, p.in(), p.out());
+    const std::vector<Vec3f> ace0 = p.ace;
+    const std::vector<real> drho0 = p.drho;
+    auto with_ale = terms<AleCorrection>();
+    with_ale.ale = ale_form(paired);
+    compute_forces(with_ale, p.cells, p.in(), p.out());
+    const std::vector<AleAccum> sums = ale_sums(p);
+    double big = 0;
+    for (std::size_t i = 0; i < p.pos.size(); ++i)
+      if (p.type[i] == kFluid) big = std::max(big, double(norm(with_ale.ale.acceleration(sums[i], 1 / p.rho[i], p.vel[i]))));
+    big *= p.inv_dt;
+    for (std::size_t i = 0; i < p.pos.size(); ++i) {
+      if (p.type[i] != kFluid) {
+        EXPECT_EQ(p.drho[i], drho0[i]) << "walls get no ALE terms";
+        continue;
+      }
+      const Vec3f want = with_ale.ale.acceleration(sums[i], 1 / p.rho[i], p.vel[i]) * p.inv_dt;
+      EXPECT_NEAR(p.ace[i].x - ace0[i].x, want.x, 1e-4 * big);
+      EXPECT_NEAR(p.ace[i].z - ace0[i].z, want.z, 1e-4 * big);
+      const double want_rho = with_ale.ale.density_rate(sums[i], p.rho[i]) * p.inv_dt;
+      // the loop's float total also rounds the continuity term it holds (|drho0| up to ~1e5 here)
+      EXPECT_NEAR(p.drho[i] - drho0[i], want_rho, 1e-4 * std::abs(want_rho) + 2.5e-7 * std::abs(drho0[i]) + 1e-3)
+          << "paired " << paired;
     }
-    const Vec3f want = AleCorrection::acceleration(sums[i], 1 / p.rho[i], p.vel[i]) * p.inv_dt;
-    EXPECT_NEAR(p.ace[i].x - ace0[i].x, want.x, 1e-4 * big);
-    EXPECT_NEAR(p.ace[i].z - ace0[i].z, want.z, 1e-4 * big);
-    const double want_rho = AleCorrection::density_rate(sums[i], p.rho[i]) * p.inv_dt;
-    EXPECT_NEAR(p.drho[i] - drho0[i], want_rho, 1e-4 * std::abs(want_rho) + 1e-3);
   }
 }
 

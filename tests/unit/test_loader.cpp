@@ -209,7 +209,7 @@ TEST(Loader, AleTermsNeedAdvancedShifting) {
   const std::string e = error_of(kGood, {{"ShiftAdvALE", "1"}, {"Shifting", "full"}});
   EXPECT_NE(e.find("parameter 'ShiftAdvALE': the ALE terms correct advanced shifting"), std::string::npos) << e;
   EXPECT_NE(e.find("set Shifting=advanced"), std::string::npos) << e;
-  EXPECT_NE(error_of(kGood, {{"ShiftAdvALE", "2"}}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of(kGood, {{"ShiftAdvALE", "3"}}).find("out of range"), std::string::npos);
 }
 
 TEST(Loader, NonConservativePressureNeedsAdvancedShiftingAndAle) {

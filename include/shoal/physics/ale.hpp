@@ -19,18 +19,36 @@
 // variation of weakly compressible flow (<= 1 %). Walls are not shifted (û_b = 0); wall particles get no
 // ALE terms (their density is the DBC boundary condition, not a transported field).
 //
-// Per pair this needs two dot products; the sums are kept as
-//   s_a = sum V_b û_a . grad W,  s_b = sum V_b û_b . grad W,  m = sum V_b rho_b û_b . grad W,
-//   M = sum V_b rho_b u_b (û_b . grad W)
-// so that  d rho/dt += rho_a s_a + m - rho_a (s_b - s_a),  d u/dt += u_a s_a + M/rho_a - u_a (s_b - s_a).
+// Two forms (XML ShiftAdvALE = 1 or 2), the same pair sums:
+//  1 (the seed's, as DualSPHysics 5.4): div(û) in the difference form above. Each symmetric sum has the
+//    zeroth-order error of its operator, f_a sum_b V_b grad W = f_a grad C (C = sum V_b W, the particle
+//    concentration), which the difference form does not have, so the density rate carries the extra
+//    2 rho_a û_a . grad C and the acceleration 2 u_a û_a . grad C. With û = A h^2 grad C / dt that is
+//    2 A h^2 |grad C|^2 / dt: zero in a regular lattice, O(c0/h) where the support is cut (surface, splash).
+//    Measured (docs/stability.md): a drop into a pool reaches rho/rho0 0.93-1.05 with it, 0.98-1.01 with form 2.
+//  2 ("paired", Shoal's): every divergence with the same symmetric operator, div(û)_a = sum V_b (û_a + û_b)
+//    . grad W and the momentum's u div(rho û) with the continuity's div(rho û), so that the zeroth-order
+//    errors cancel term by term:
+//      d rho/dt += sum V_b (rho_b - rho_a) û_b . grad W                                    (= û . grad rho)
+//      d u/dt   += sum V_b (rho_b / rho_a) (u_b - u_a) (û_b . grad W)                      (= (û . grad) u)
+//    first-order consistent like the difference forms; the mass flux and the momentum flux are the same
+//    conservative sums as in form 1, but the sum of the two parts is not a pair-antisymmetric sum, so total
+//    momentum is not conserved to round-off by the ALE terms of form 2 (their total is of the size of the
+//    consistent (û . grad) u itself).
+// Per pair this needs two dot products; the sums are kept as (f_b = V_b û_b . grad W)
+//   s_a = sum V_b û_a . grad W,  s_b = sum f_b,  dm = sum f_b (rho_b - rho_a),  dM = sum f_b rho_b (u_b - u_a)
+// (differences inside the sums: in float, rho_b and u_b are close to rho_a and u_a, and a difference of the
+// totals would lose those digits), so that
+//   form 1:  d rho/dt += 2 rho_a s_a + dm,   d u/dt += 2 u_a s_a + (dM + u_a dm) / rho_a
+//   form 2:  d rho/dt += dm,                 d u/dt += dM / rho_a.
 #pragma once
 #include "shoal/core/vec.hpp"
 
 namespace shoal {
 
 struct AleAccum {
-  real s_a = 0, s_b = 0, m = 0;
-  Vec3f mom;
+  real s_a = 0, s_b = 0, dm = 0;
+  Vec3f dmom;
 };
 
 struct NoAleCorrection {
@@ -41,28 +59,31 @@ struct NoAleCorrection {
 struct AleCorrection {
   static constexpr bool active = true;
   static constexpr const char* name = "ALE terms";
+  bool paired = false;  // form 2 (see above); false: form 1, the seed's
 
   // shift_a, shift_b: the shifting velocities û (zero for a wall b).
-  SHOAL_HD void pair(AleAccum& s, real volume_b, real rho_b, const Vec3f& vel_b, const Vec3f& shift_a,
-                     const Vec3f& shift_b, const Vec3f& grad_w) const {
+  SHOAL_HD void pair(AleAccum& s, real volume_b, real rho_a, real rho_b, const Vec3f& vel_a, const Vec3f& vel_b,
+                     const Vec3f& shift_a, const Vec3f& shift_b, const Vec3f& grad_w) const {
     const real fb = volume_b * dot(shift_b, grad_w);
     s.s_a += volume_b * dot(shift_a, grad_w);
     s.s_b += fb;
-    s.m += rho_b * fb;
-    s.mom += vel_b * (rho_b * fb);
+    s.dm += fb * (rho_b - rho_a);
+    s.dmom += (vel_b - vel_a) * (fb * rho_b);
   }
-  // The parts, for the tests: div(rho û)_a, div(û)_a and div(rho u (x) û)_a.
-  SHOAL_HD static real mass_flux(const AleAccum& s, real rho_a) { return rho_a * s.s_a + s.m; }
+  // The parts, for the tests: div(rho û)_a, div(û)_a (difference and symmetric) and div(rho u (x) û)_a.
+  SHOAL_HD static real mass_flux(const AleAccum& s, real rho_a) { return rho_a * (s.s_a + s.s_b) + s.dm; }
   SHOAL_HD static real shift_divergence(const AleAccum& s) { return s.s_b - s.s_a; }
+  SHOAL_HD static real shift_divergence_symmetric(const AleAccum& s) { return s.s_a + s.s_b; }
   SHOAL_HD static Vec3f momentum_flux(const AleAccum& s, real rho_a, const Vec3f& vel_a) {
-    return vel_a * (rho_a * s.s_a) + s.mom;
+    return vel_a * (rho_a * (s.s_a + s.s_b) + s.dm) + s.dmom;
   }
   // What the terms add to d rho/dt and to d u/dt of fluid particle a.
-  SHOAL_HD static real density_rate(const AleAccum& s, real rho_a) {
-    return mass_flux(s, rho_a) - rho_a * shift_divergence(s);
+  SHOAL_HD real density_rate(const AleAccum& s, real rho_a) const {
+    return paired ? s.dm : real(2) * rho_a * s.s_a + s.dm;
   }
-  SHOAL_HD static Vec3f acceleration(const AleAccum& s, real inv_rho_a, const Vec3f& vel_a) {
-    return vel_a * (s.s_a - shift_divergence(s)) + s.mom * inv_rho_a;
+  SHOAL_HD Vec3f acceleration(const AleAccum& s, real inv_rho_a, const Vec3f& vel_a) const {
+    if (paired) return s.dmom * inv_rho_a;
+    return vel_a * (real(2) * s.s_a) + (s.dmom + vel_a * s.dm) * inv_rho_a;
   }
 };
 

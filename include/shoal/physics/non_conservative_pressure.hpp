@@ -47,6 +47,7 @@ struct NonConservativePressure {
   real shepard_min = real(0.95);
   real w0 = 0;  // W(0), for a's own term of the Shepard sum
   bool two_d = true;
+  bool symmetric_at_walls = true;  // Shoal's wall rule (above); false: DualSPHysics' rule
 
   // x_ab = x_a - x_b, grad_w = grad_factor * x_ab; symmetric_term: the symmetric pair acceleration of the
   // pressure of b on a.
@@ -81,7 +82,10 @@ struct NonConservativePressure {
   }
 
   // Whether a particle's free-surface state admits the difference form: interior, and no wall in its support.
-  SHOAL_HD static bool interior(const SurfaceState& s) { return s.type == kInterior && !s.touches_wall; }
+  // With symmetric_at_walls off (ShiftAdvNCPressWalls=difference), DualSPHysics' rule: the type alone.
+  SHOAL_HD bool interior(const SurfaceState& s) const {
+    return s.type == kInterior && !(symmetric_at_walls && s.touches_wall);
+  }
 
   SHOAL_HD bool uses_difference_form(const NcPressureAccum& s, bool interior, real volume_a) const {
     return interior && s.shepard + w0 * volume_a > shepard_min;

@@ -97,7 +97,7 @@ SHOAL_HD inline PairSide make_side(const Terms& t, const InteractionInput& in, s
   s.fluid = in.type[a] == kFluid;
   s.psi = psi_of<Terms>(in, a);
   s.shift = shift_of<Terms>(in, a);
-  if constexpr (Terms::PressureType::active) s.interior = NonConservativePressure::interior(in.surface[a]);
+  if constexpr (Terms::PressureType::active) s.interior = t.pressure.interior(in.surface[a]);
   if constexpr (Terms::KernelType::has_tensile_correction) s.tensile = Terms::KernelType::tensile_r(s.press, s.rho);
   (void)t;
   return s;
@@ -141,7 +141,7 @@ SHOAL_HD inline void add_neighbour(const Terms& t, const PairSide& a, PairSums<T
   if constexpr (Terms::CleaningType::active)
     s.ace += t.cleaning.pair(a.psi, psi_of<Terms>(in, b), mass_b, a.inv_rho, inv_rho_b, grad_w, wall_b);
   if constexpr (Terms::AleType::active)  // walls carry a zero displacement
-    t.ale.pair(s.ale, volume_b, rho_b, vel_b, a.shift, shift_of<Terms>(in, b), grad_w);
+    t.ale.pair(s.ale, volume_b, a.rho, rho_b, a.vel, vel_b, a.shift, shift_of<Terms>(in, b), grad_w);
 }
 
 template <class Terms>

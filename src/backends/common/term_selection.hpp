@@ -55,11 +55,14 @@ auto with_shifting(const SimulationSetup& s, F&& f, const K& k, const V& v, cons
     // Advanced shifting (4) needs no sums in the force loop: its own pre-interaction pass computes them. Its
     // ALE terms and the non-conservative pressure (which needs them) are in the loop.
     if (!fm.shift_adv_ale) return with_cleaning(s, f, k, v, d, NoShifting{}, NoAleCorrection{}, SymmetricPressure{});
-    if (!fm.shift_adv_ncpress) return with_cleaning(s, f, k, v, d, NoShifting{}, AleCorrection{}, SymmetricPressure{});
+    AleCorrection ale;
+    ale.paired = fm.shift_adv_ale_paired;
+    if (!fm.shift_adv_ncpress) return with_cleaning(s, f, k, v, d, NoShifting{}, ale, SymmetricPressure{});
     NonConservativePressure ncp;
     ncp.w0 = k.w(real(0));
     ncp.two_d = s.constants.dim == 2;
-    return with_cleaning(s, f, k, v, d, NoShifting{}, AleCorrection{}, ncp);
+    ncp.symmetric_at_walls = fm.ncpress_symmetric_at_walls;
+    return with_cleaning(s, f, k, v, d, NoShifting{}, ale, ncp);
   }
   StandardShifting shift;
   shift.mode = fm.shifting;

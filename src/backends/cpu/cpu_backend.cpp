@@ -16,6 +16,7 @@
 #include "backends/cpu/forces.hpp"
 #include "backends/cpu/free_surface_pass.hpp"
 #include "shoal/physics/eos.hpp"
+#include "measure/gauges.hpp"
 #include "solver/backend.hpp"
 
 namespace shoal {
@@ -113,6 +114,9 @@ class CpuBackend final : public Backend {
     }
   }
   std::size_t size() const override { return pos_.size(); }
+  void gauge_sums(const std::vector<GaugeProbe>& probes, const ProbeContext& c, std::vector<double>& sums) override {
+    accumulate_probes(probes, c, pos_.data(), vel_.data(), rho_.data(), type_.data(), size(), sums);
+  }
   std::size_t memory_bytes() const override {
     const std::size_t per = sizeof(Vec3d) * 2 + sizeof(Vec3f) * 5 + sizeof(real) * 6 + 1 + 4 * 3;
     return per * size() + cells_.cell_begin().size() * 4 + shift_.capacity() * sizeof(ShiftAccum) +

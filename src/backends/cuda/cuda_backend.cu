@@ -1,7 +1,8 @@
 // CUDA backend: device arrays for the fields the active terms need, the GPU cell list, the force kernel
 // of the selected term combination, and the integration stages. Host <-> device copies happen only when
-// the solver downloads (output steps, gauges) and for the few scalars each step needs (time-step
+// the solver downloads (output steps; gauges bring back only their sums) and for the few scalars each step needs (time-step
 // maxima, the invalid-particle scan).
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -259,6 +260,38 @@ class CudaBackend final : public Backend {
     check(cudaGetLastError(), "damping");
   }
 
+  void gauge_sums(const std::vector<GaugeProbe>& probes, const ProbeContext& c, std::vector<double>& sums) override {
+    const int count = int(probes.size());
+    std::vector<std::uint32_t> first(probes.size() + 1, 0);
+    for (int p = 0; p < count; ++p) first[p + 1] = first[p] + std::uint32_t(probes[p].samples);
+    probes_.upload(probes);
+    probe_first_.upload(first);
+    std::vector<unsigned> counts;
+    for (;;) {  // the lists grow until every probe's particles fit (twice at most after the first sample)
+      probe_counts_.resize(probes.size());
+      probe_lists_.resize(probes.size() * probe_capacity_);
+      check(cudaMemset(probe_counts_.data(), 0, probes.size() * sizeof(unsigned)), "clear gauge counts");
+      if (n_)
+        cuda::probe_select_kernel<<<blocks_for(n_, 256), 256>>>(n_, type_.data(), pos_.data(), probes_.data(), count, c,
+                                                                probe_counts_.data(), probe_lists_.data(),
+                                                                unsigned(probe_capacity_));
+      check(cudaGetLastError(), "gauge selection");
+      probe_counts_.download(counts);
+      unsigned most = 0;
+      for (auto x : counts) most = std::max(most, x);
+      if (most <= probe_capacity_) break;
+      probe_capacity_ = std::size_t(most) + most / 2 + 64;
+    }
+    probe_sums_.resize(std::size_t(first.back()) * kProbeSums);
+    if (first.back())
+      cuda::probe_sum_kernel<<<blocks_for(first.back(), 64), 64>>>(probes_.data(), count, probe_first_.data(), c,
+                                                                  probe_counts_.data(), probe_lists_.data(),
+                                                                  unsigned(probe_capacity_), pos_.data(), vel_.data(),
+                                                                  rho_.data(), probe_sums_.data());
+    check(cudaGetLastError(), "gauge sums");
+    probe_sums_.download(sums);
+  }
+
   void rewind_last_step() override {
     if (setup_.formulation.step == StepAlgorithm::Verlet) {
       pos_.copy_from(pos_prev_); vel_.copy_from(vel_prev_); rho_.copy_from(rho_prev_);
@@ -412,6 +445,12 @@ class CudaBackend final : public Backend {
   DeviceArray<real> psi_, psi0_, dpsi_;  // divergence cleaning only
   DeviceArray<unsigned> counters_;
   DeviceArray<DampingZone> zones_;
+  // Gauges: the probes, their first samples, the per-probe particle lists and counts, the sums that come back.
+  DeviceArray<GaugeProbe> probes_;
+  DeviceArray<std::uint32_t> probe_first_, probe_lists_;
+  DeviceArray<unsigned> probe_counts_;
+  DeviceArray<double> probe_sums_;
+  std::size_t probe_capacity_ = 1024;
   bool advanced_ = false;  // advanced shifting: the arrays below exist only then
   AdvancedShiftLaw adv_law_;
   SurfaceParams surface_params_;

@@ -7,6 +7,7 @@
 #include "backends/common/particle_interaction.hpp"
 #include "backends/common/particle_stages.hpp"
 #include "backends/common/particle_view.hpp"
+#include "measure/gauge_probe.hpp"
 #include "neighbours/grid_geometry.hpp"
 #include "shoal/physics/damping.hpp"
 #include "shoal/physics/eos.hpp"
@@ -90,6 +91,16 @@ __global__ void surface_smooth_kernel(Kernel w, SurfaceParams p, NeighbourCells 
   state[a] = s;
   shift[a] = in.type[a] == kFluid ? law.displacement(s) : Vec3f();
 }
+
+// Gauges (measure/gauge_probe.hpp): each fluid particle puts its index on the list of every probe that selects it
+// (counts[p] may exceed capacity: the caller then grows the lists and runs it again); then one thread per sample
+// sums over its probe's list. first[p] is the index of probe p's first sample, first[probe_count] their total.
+__global__ void probe_select_kernel(std::uint32_t n, const std::uint8_t* type, const Vec3d* pos, const GaugeProbe* probes,
+                                    int probe_count, ProbeContext c, unsigned* counts, std::uint32_t* lists,
+                                    unsigned capacity);
+__global__ void probe_sum_kernel(const GaugeProbe* probes, int probe_count, const std::uint32_t* first, ProbeContext c,
+                                 const unsigned* counts, const std::uint32_t* lists, unsigned capacity, const Vec3d* pos,
+                                 const Vec3f* vel, const real* rho, double* sums);
 
 template <class T>
 __global__ void gather_kernel(const T* src, T* dst, const std::uint32_t* order, std::uint32_t n) {
