@@ -15,8 +15,9 @@
 //    there this check FAILS today: from t ~ 9.5 s the square initial lattice reorganises and the kinetic
 //    energy grows ~180x by t = 26 s (max |u| 2 cm/s) — a known open defect (docs/stability.md, issue 10).
 // Formulations: standard (no shifting), Skillen shifting, advanced shifting, standard + divergence cleaning
-// (DivCleanKp = 10), advanced shifting + ALE terms, and + non-conservative pressure (docs/stability.md). The
-// splash bound of advanced shifting on the plunge applies to all three advanced variants.
+// (DivCleanKp = 10), advanced shifting + ALE terms (the seed's form, ShiftAdvALE=1, and the paired form, 2), and
+// each + non-conservative pressure (docs/stability.md). The splash bound of advanced shifting on the plunge
+// applies to all advanced variants.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -152,6 +153,8 @@ const std::vector<Formulation>& formulations() {
       {"divclean", {{"DivCleanKp", "10"}}},
       {"advanced_ale", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}}},
       {"advanced_ale_ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}},
+      {"advanced_ale2", {{"Shifting", "advanced"}, {"ShiftAdvALE", "2"}}},
+      {"advanced_ale2_ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "2"}, {"ShiftAdvNCPress", "1"}}},
   };
   return f;
 }
@@ -218,12 +221,14 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       // near the standard formulation's level); every other check still holds and is asserted.
       std::printf("KNOWN DEFECT (issue 10): still-water kinetic energy %.3g J at t = %.2f s against %.3g J after "
                   "settling (not asserted for divclean)\n", ke_late, t_late, ke_settled);
-    } else if (form.name == "advanced_ale_ncp") {
+    } else if (form.name.find("_ncp") != std::string::npos) {
       // Known defect (issue 5, docs/stability.md): with the non-conservative pressure still water does not
       // stay quiet: the kinetic energy grows from 1.2e-3 J after settling to 7.4e-3 J at t = 8 s (advanced +
-      // ALE alone stays within the bound). Suspected: the seam between the difference form inside and the
-      // symmetric form kept next to walls and the surface (their errors differ and neither is conservative
-      // across it). Every other check is asserted.
+      // ALE alone stays within the bound; the paired ALE form changes nothing: 1.2e-3 -> 7.8e-3 J). Cause, found
+      // by measurement: the wall rule of non_conservative_pressure.hpp (symmetric form for particles with a wall
+      // neighbour): with ShiftAdvNCPressWalls=difference the same run settles at 2.4e-4 J and decays (x0.75 by
+      // t = 8 s): the seam between the two forms along the walls drives a slow circulation (1.3 cm/s down the
+      // side walls). Every other check is asserted.
       std::printf("KNOWN DEFECT (issue 5): still-water kinetic energy %.3g J at t = %.2f s against %.3g J after "
                   "settling with the NC pressure (not asserted)\n", ke_late, t_late, ke_settled);
     } else {
