@@ -22,13 +22,15 @@ constexpr int kProbeSums = 4;
 enum ProbeKind : int { kProbeElevation = 0, kProbeVelocity = 1, kProbePressure = 2, kProbeMaxZ = 3 };
 
 struct GaugeProbe {
-  int kind = kProbeElevation;
   Vec3d point;        // the point, or x (and y) of the vertical line
   double zmin = 0, dz = 0;
-  int samples = 1;    // elevation: points on the line; others 1
   double reach2 = 0;  // squared distance (horizontal for the line gauges) of the particles a probe selects
   double zlo = 0, zhi = 0;  // line gauges: z window of the particles they select
+  int kind = kProbeElevation;
+  int samples = 1;    // elevation: points on the line; others 1
 };
+// No padding, so that two probes compare bytewise (the CUDA backend uploads them only when they change).
+static_assert(sizeof(GaugeProbe) == sizeof(Vec3d) + 5 * sizeof(double) + 2 * sizeof(int), "GaugeProbe has padding");
 
 // What the sums need of the run: the Wendland kernel (gauges use it whatever the run's kernel), the equation
 // of state, the periodic box (distances take the nearest image), the fluid mass and the squared support.

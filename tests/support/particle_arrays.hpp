@@ -59,4 +59,20 @@ inline ParticleArrays lattice_patch(int n, double dp, int dim, double jitter, un
   return p;
 }
 
+// Random 2D flow state for conservation tests: fluid velocities with x and z components in [-1, 1] m/s (walls at
+// rest) and densities within 2 % of rho0, drawn in that order from one seeded stream; more(i, fluid, draw) then
+// draws the test's own fields of particle i from the same stream (draw() is uniform in [-1, 1]).
+template <class More>
+void randomise_flow(ParticleArrays& p, double rho0, unsigned seed, More more) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto draw = [&] { return u(rng); };
+  for (std::size_t i = 0; i < p.pos.size(); ++i) {
+    const bool fluid = p.type[i] == kFluid;
+    p.vel[i] = fluid ? Vec3f(real(draw()), 0, real(draw())) : Vec3f();
+    p.rho[i] = real(rho0 * (1 + 0.02 * draw()));
+    more(i, fluid, draw);
+  }
+}
+
 }  // namespace shoal::testing

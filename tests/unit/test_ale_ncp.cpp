@@ -54,14 +54,9 @@ AleCorrection ale_form(bool paired) {
 }
 
 void randomise(Patch& p, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    const bool fluid = p.type[i] == kFluid;
-    p.vel[i] = fluid ? Vec3f(real(u(rng)), 0, real(u(rng))) : Vec3f();
-    p.rho[i] = real(kRho0 * (1 + 0.02 * u(rng)));
-    p.shift_disp[i] = fluid ? Vec3f(real(1e-4 * u(rng)), 0, real(1e-4 * u(rng))) : Vec3f();
-  }
+  testing::randomise_flow(p, kRho0, seed, [&](std::size_t i, bool fluid, const auto& draw) {
+    p.shift_disp[i] = fluid ? Vec3f(real(1e-4 * draw()), 0, real(1e-4 * draw())) : Vec3f();
+  });
 }
 
 // The symmetric parts of the seed's ALE terms on an irregular cloud (lattice jittered by 0.25 dp) with random

@@ -247,14 +247,9 @@ Exchange cleaning_exchange(Patch& p, double h, double mass, double c0) {
 
 // Random velocities, densities (2 %) and psi on the fluid particles of p; walls at rest with psi = 0.
 void randomise_for_cleaning(Patch& p, double rho0, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    const bool fluid = p.type[i] == kFluid;
-    p.vel[i] = fluid ? Vec3f(real(u(rng)), 0, real(u(rng))) : Vec3f();
-    p.rho[i] = real(rho0 * (1 + 0.02 * u(rng)));
-    p.psi[i] = fluid ? real(50 * u(rng)) : real(0);
-  }
+  testing::randomise_flow(p, rho0, seed, [&](std::size_t i, bool fluid, const auto& draw) {
+    p.psi[i] = fluid ? real(50 * draw()) : real(0);
+  });
 }
 
 // Divergence cleaning (shoal/physics/divergence_cleaning.hpp) on a jittered patch with random velocities,

@@ -261,12 +261,9 @@ class CudaBackend final : public Backend {
   }
 
   void gauge_sums(const std::vector<GaugeProbe>& probes, const ProbeContext& c, std::vector<double>& sums) override {
+    use_probes(probes);
     const int count = int(probes.size());
-    std::vector<std::uint32_t> first(probes.size() + 1, 0);
-    for (int p = 0; p < count; ++p) first[p + 1] = first[p] + std::uint32_t(probes[p].samples);
-    probes_.upload(probes);
-    probe_first_.upload(first);
-    std::vector<unsigned> counts;
+    std::vector<unsigned>& counts = probe_counts_host_;
     for (;;) {  // the lists grow until every probe's particles fit (twice at most after the first sample)
       probe_counts_.resize(probes.size());
       probe_lists_.resize(probes.size() * probe_capacity_);
@@ -282,14 +279,27 @@ class CudaBackend final : public Backend {
       if (most <= probe_capacity_) break;
       probe_capacity_ = std::size_t(most) + most / 2 + 64;
     }
-    probe_sums_.resize(std::size_t(first.back()) * kProbeSums);
-    if (first.back())
-      cuda::probe_sum_kernel<<<blocks_for(first.back(), 64), 64>>>(probes_.data(), count, probe_first_.data(), c,
+    probe_sums_.resize(std::size_t(probe_samples_) * kProbeSums);
+    if (probe_samples_)
+      cuda::probe_sum_kernel<<<blocks_for(probe_samples_, 64), 64>>>(probes_.data(), count, probe_first_.data(), c,
                                                                   probe_counts_.data(), probe_lists_.data(),
                                                                   unsigned(probe_capacity_), pos_.data(), vel_.data(),
                                                                   rho_.data(), probe_sums_.data());
     check(cudaGetLastError(), "gauge sums");
     probe_sums_.download(sums);
+  }
+
+  // The gauges are the run's: their probes and first samples go to the device when they change (once).
+  void use_probes(const std::vector<GaugeProbe>& probes) {
+    if (probes.size() == probe_host_.size() &&
+        (probes.empty() || std::memcmp(probes.data(), probe_host_.data(), probes.size() * sizeof(GaugeProbe)) == 0))
+      return;
+    probe_host_ = probes;
+    std::vector<std::uint32_t> first(probes.size() + 1, 0);
+    for (std::size_t p = 0; p < probes.size(); ++p) first[p + 1] = first[p] + std::uint32_t(probes[p].samples);
+    probe_samples_ = first.back();
+    probes_.upload(probes);
+    probe_first_.upload(first);
   }
 
   void rewind_last_step() override {
@@ -450,6 +460,9 @@ class CudaBackend final : public Backend {
   DeviceArray<std::uint32_t> probe_first_, probe_lists_;
   DeviceArray<unsigned> probe_counts_;
   DeviceArray<double> probe_sums_;
+  std::vector<GaugeProbe> probe_host_;      // what probes_ holds
+  std::vector<unsigned> probe_counts_host_;
+  std::uint32_t probe_samples_ = 0;
   std::size_t probe_capacity_ = 1024;
   bool advanced_ = false;  // advanced shifting: the arrays below exist only then
   AdvancedShiftLaw adv_law_;
