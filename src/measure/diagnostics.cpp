@@ -11,13 +11,34 @@
 #include "shoal/physics/continuity.hpp"
 #include "shoal/physics/eos.hpp"
 #include "shoal/physics/kernels.hpp"
+#include "solver/motion.hpp"
 
 namespace shoal {
 
 namespace {
 
-// Whether p lies behind the first wall layer's centre (more than dp/2 past a wall face) of the geometry.
-bool behind_wall(const GeometrySpec& geo, const Vec3d& p, double dp, int dim) {
+// The boxes of the moving solids at time t (their initial box moved by their motion's displacement).
+std::vector<BoxSpec> moving_solid_boxes(const CaseSpec& spec, double time) {
+  std::vector<BoxSpec> boxes;
+  for (const auto& s : spec.geometry.solids) {
+    if (s.motion < 0) continue;
+    const Vec3d d = evaluate_motion(spec.motions[std::size_t(s.motion)], time).displacement;
+    BoxSpec b = s.box;
+    b.min = b.min + d;
+    b.max = b.max + d;
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+bool inside_box(const BoxSpec& b, const Vec3d& p, double tol, int dim) {
+  return p.x > b.min.x + tol && p.x < b.max.x - tol && p.z > b.min.z + tol && p.z < b.max.z - tol &&
+         (dim == 2 || (p.y > b.min.y + tol && p.y < b.max.y - tol));
+}
+
+// Whether p lies behind the first wall layer's centre (more than dp/2 past a wall face) of the geometry;
+// moving solids are checked where they are now (moved).
+bool behind_wall(const GeometrySpec& geo, const std::vector<BoxSpec>& moved, const Vec3d& p, double dp, int dim) {
   const double tol = 0.5 * dp;
   for (const auto& t : geo.tanks) {
     const double w = t.layers * dp;
@@ -31,13 +52,10 @@ bool behind_wall(const GeometrySpec& geo, const Vec3d& p, double dp, int dim) {
                      (t.closed_top && p.z > in.max.z + tol);
     if (out) return true;
   }
-  for (const auto& s : geo.solids) {
-    if (s.motion >= 0) continue;
-    const BoxSpec& b = s.box;
-    const bool inside = p.x > b.min.x + tol && p.x < b.max.x - tol && p.z > b.min.z + tol && p.z < b.max.z - tol &&
-                        (dim == 2 || (p.y > b.min.y + tol && p.y < b.max.y - tol));
-    if (inside) return true;
-  }
+  for (const auto& s : geo.solids)
+    if (s.motion < 0 && inside_box(s.box, p, tol, dim)) return true;
+  for (const auto& b : moved)
+    if (inside_box(b, p, tol, dim)) return true;
   for (const auto& sl : geo.slopes) {
     const Vec3d d = sl.to - sl.from;
     const double len = norm(d);
@@ -117,8 +135,9 @@ double acoustic_pressure_rms(const SimulationSetup& s, const Particles& p) {
 
 }  // namespace
 
-Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p) {
+Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p, double time) {
   const Constants& c = setup.constants;
+  const std::vector<BoxSpec> moved = moving_solid_boxes(spec, time);
   Diagnostics d;
   d.rho_ratio_min = 1e300;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -136,7 +155,7 @@ Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& set
     d.rho_ratio_min = std::min(d.rho_ratio_min, ratio);
     d.rho_ratio_max = std::max(d.rho_ratio_max, ratio);
     d.mach_max = std::max(d.mach_max, norm(ud) / c.c0);
-    if (behind_wall(spec.geometry, x, c.dp, c.dim)) {
+    if (behind_wall(spec.geometry, moved, x, c.dp, c.dim)) {
       ++d.penetrations;
       if (d.first_penetration_id < 0) d.first_penetration_id = long(p.id[i]);
     }
@@ -167,7 +186,7 @@ DiagnosticsRecorder::DiagnosticsRecorder(const CaseSpec& spec, const SimulationS
 
 const Diagnostics& DiagnosticsRecorder::record(double time, long step, const Particles& p,
                                                std::size_t excluded_density, std::size_t excluded_position) {
-  Diagnostics d = measure_diagnostics(*spec_, setup_, p);
+  Diagnostics d = measure_diagnostics(*spec_, setup_, p, time);
   d.time = time;
   d.step = step;
   d.excluded_density = excluded_density;

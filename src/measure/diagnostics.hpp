@@ -13,8 +13,9 @@
 //                   pressure. What is left is the dynamic and the acoustic pressure: divergence cleaning
 //                   removes the latter.
 //   penetrations    fluid particles behind the first layer of a wall: in a tank's wall shell more than
-//                   dp/2 beyond the tank's inner face, inside a fixed solid box more than dp/2 from its
-//                   faces, or more than dp/2 below a slope's first layer (moving solids are not checked)
+//                   dp/2 beyond the tank's inner face, inside a solid box more than dp/2 from its
+//                   faces (a moving solid's box where its motion has moved it at that time), or more than
+//                   dp/2 below a slope's first layer
 //   non-finite      particles with a NaN or Inf in position, velocity or density
 #pragma once
 #include <cstddef>
@@ -44,7 +45,7 @@ struct Diagnostics {
   long first_penetration_id = -1;  // the first particle found behind a wall in this step, for messages
 };
 
-Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p);
+Diagnostics measure_diagnostics(const CaseSpec& spec, const SimulationSetup& setup, const Particles& p, double time);
 
 // The worst values over a run (for run.json and the stability tests).
 struct DiagnosticsSummary {

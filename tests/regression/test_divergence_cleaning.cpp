@@ -38,7 +38,7 @@ Measured run_case(const std::string& name, double t_from, const std::string& kap
   int n = 0;
   Measured m;
   opt.on_output = [&](double t, long, const Particles& p) {
-    const Diagnostics d = measure_diagnostics(sim.spec(), sim.setup(), p);
+    const Diagnostics d = measure_diagnostics(sim.spec(), sim.setup(), p, t);
     m.energy = d.kinetic_energy;
     if (t < t_from) return;
     div2 += d.div_u_rms * d.div_u_rms;

@@ -7,7 +7,8 @@
 //  - no particle excluded for density (rho left [RhopOutMin, RhopOutMax] = [700, 1300] kg/m^3, i.e. a
 //    density ratio outside [0.7, 1.3]); position exclusions (splashes leaving the domain) only where the
 //    case expects them, up to its stated bound;
-//  - no fluid particle behind a wall (more than dp/2 past a wall face) at any output step;
+//  - no fluid particle behind a wall (more than dp/2 past a wall face; a moving solid where its motion has
+//    taken it) at any output step;
 //  - mass exactly conserved: N_fluid m_fluid at the end equals the start minus the excluded particles;
 //  - still water: the kinetic energy does not grow after settling: its largest value over the last quarter
 //    of the run stays within 1.1 x its largest value over t in [1, 2] s (the scheme must not feed energy into
@@ -126,6 +127,25 @@ std::string head(const std::string& name, int dim, const std::string& params) {
               "<geometry><domain min=\"-0.2 -0.2\" max=\"1.2 1\"/><tank min=\"0 0\" max=\"1 0.8\" layers=\"3\"/>"
               "<fluid min=\"0 0\" max=\"1 0.5\"/></geometry></case>",
           0, true};
+}
+
+// Steep piston waves close to the breaking limit: d = 0.4 m, T = 1.2 s (L = 1.93 m, kd = 1.30), second-order
+// piston for H = 0.22 m, i.e. H/L = 0.114 against Miche's limit 0.142 tanh(kd) = 0.122 (93 %); H L^2/d^3 = 12.8,
+// inside Madsen's limit. At this coarse dp (H/dp 5.5) the waves reach H = 0.19-0.22 m at x = 1 m with crests
+// 2.6x the troughs (measured on the CPU, standard and advanced + ALE + NC pressure). The piston is a block 9
+// particles thick that fills the tank behind its face, so fluid that got behind the paddle would be inside the
+// moving solid and count as a penetration; damping zone 2.6-4 m.
+[[maybe_unused]] HardCase steep_piston_waves() {
+  return {"SteepPistonWaves",
+          head("SteepPistonWaves", 2, param("dp", "0.04") + param("hdp", "1.5") + param("coefsound", "20") +
+                                          param("ViscoBoundFactor", "0") + param("TimeMax", "5") +
+                                          param("TimeOut", "0.1")) +
+              "<motions><piston name=\"paddle\" height=\"0.22\" period=\"1.2\" depth=\"0.4\" order=\"2\" "
+              "ramp=\"1\" direction=\"1 0 0\"/></motions>"
+              "<geometry><domain min=\"-0.7 -0.3\" max=\"4.3 1.5\"/><tank min=\"-0.5 0\" max=\"4 0.9\" layers=\"3\"/>"
+              "<solid min=\"-0.36 0\" max=\"0 0.9\" motion=\"paddle\"/><fluid min=\"0 0\" max=\"4 0.4\"/></geometry>"
+              "<damping><zone limitmin=\"2.6 0\" limitmax=\"4 0\" overlimit=\"0.4\" redumax=\"10\"/></damping></case>",
+          0, false};
 }
 
 // SPHERIC Test 2 geometry (the shipped case) at dp = 0.05 through the impacts on the box and the far wall.
@@ -247,7 +267,8 @@ class Stability : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
 const std::vector<HardCase>& ci_cases() {
   static const std::vector<HardCase> c = {dam_break_plunge(), drop_into_pool(), jet_on_plate(),
-                                          sloshing_near_resonance(), still_water_low_hdp(), still_water_long(8)};
+                                          sloshing_near_resonance(), still_water_low_hdp(), still_water_long(8),
+                                          steep_piston_waves()};
   return c;
 }
 
@@ -255,7 +276,7 @@ TEST_P(Stability, StaysStable) {
   check_stable(ci_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, 6), ::testing::Range(0, int(formulations().size()))),
+INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, int(ci_cases().size())), ::testing::Range(0, int(formulations().size()))),
                          [](const auto& info) {
                            return ci_cases()[std::get<0>(info.param)].name + "_" +
                                   formulations()[std::get<1>(info.param)].name;
@@ -273,7 +294,7 @@ TEST_P(StabilitySlow, StaysStable) {
   check_stable(slow_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, 2), ::testing::Range(0, int(formulations().size()))),
+INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, int(slow_cases().size())), ::testing::Range(0, int(formulations().size()))),
                          [](const auto& info) {
                            return slow_cases()[std::get<0>(info.param)].name + "_" +
                                   formulations()[std::get<1>(info.param)].name;
