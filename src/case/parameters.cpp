@@ -75,9 +75,11 @@ std::vector<ParamDef> build_table() {
       {"ShiftAdvNCPress", P::Int, "0", 0, 1, "-",
        "1: non-conservative (first-order consistent) pressure gradient for interior particles (Michel et al. 2023); "
        "needs Shifting=advanced and ShiftAdvALE=1 or 2.", {}},
-      {"ShiftAdvNCPressWalls", P::Enum, "symmetric", 0, kInf, "-",
-       "Pressure form of interior particles with a wall neighbour under ShiftAdvNCPress=1: symmetric (Shoal's rule: "
-       "the DBC wall force is the symmetric sum) or difference (as DualSPHysics: the free-surface type alone decides).",
+      {"ShiftAdvNCPressWalls", P::Enum, "difference", 0, kInf, "-",
+       "Pressure form of interior particles with a wall neighbour under ShiftAdvNCPress=1: difference (as the paper "
+       "and DualSPHysics: the free-surface type alone decides) or symmetric (the DBC wall force stays the symmetric "
+       "sum; kept for the seed's ALE form, which without it let fluid behind the piston of PistonWaves at dp 0.015; "
+       "it makes still water gain energy, docs/stability.md).",
        {{"symmetric", 0}, {"difference", 1}}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},

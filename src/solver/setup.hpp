@@ -38,7 +38,7 @@ struct Formulation {
   double shift_adv_coef = -0.01;
   bool shift_adv_ale = false;      // ALE corrective terms (advanced shifting only)
   bool shift_adv_ale_paired = false;  // their paired form (ShiftAdvALE=2, shoal/physics/ale.hpp)
-  bool ncpress_symmetric_at_walls = true;  // ShiftAdvNCPressWalls (non_conservative_pressure.hpp)
+  bool ncpress_symmetric_at_walls = false;  // ShiftAdvNCPressWalls (non_conservative_pressure.hpp)
   bool shift_adv_ncpress = false;  // non-conservative pressure (advanced shifting + ALE only)
   bool advanced_shifting() const { return shifting == 4; }
   double shift_coef = -2, shift_tfs = 0;

@@ -6,8 +6,9 @@
 // (../shared/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing height at x = 6.5 m
 // after the ramp and the arrival of the train (t >= 7.6 s) within 5 % of H = 0.15 m (the issue's figure; the
 // accuracy target of issue 7 at this resolution), the period within 2 %. docs/validation.md has the h/dp
-// = 2.0 / 1.5 / 1.3 table with and without the NC pressure; on an H100 this configuration reached 13.86 s of the
-// 14 (cut by the device call) with H at 6.5 m -0.3 % from theory and no particle excluded.
+// = 2.0 / 1.5 / 1.3 table with and without the NC pressure; on an H100 this configuration (the default wall rule,
+// ShiftAdvNCPressWalls=difference) ran the 14 s (159,179 steps, 478 s with two other runs on the card) with H at
+// 6.5 m -1.7 % from theory and no particle excluded (-0.3 % with ShiftAdvNCPressWalls=symmetric).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -172,11 +172,14 @@ const std::vector<Formulation>& formulations() {
       {"advanced", {{"Shifting", "advanced"}}},
       {"divclean", {{"DivCleanKp", "10"}}},
       {"advanced_ale", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}}},
-      {"advanced_ale_ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}},
+      // the seed's form with the NC pressure's wall rule (symmetric form next to walls): without it the
+      // dam-break plunge excludes a particle for density (rho/rho0 0.83-1.14, measured 2026-12-16)
+      {"advanced_ale_ncp",
+       {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}, {"ShiftAdvNCPressWalls", "symmetric"}}},
       {"advanced_ale2", {{"Shifting", "advanced"}, {"ShiftAdvALE", "2"}}},
-      // the paired form with DualSPHysics' wall rule for the NC pressure (see the still-water check below)
-      {"advanced_ale2_ncp",
-       {{"Shifting", "advanced"}, {"ShiftAdvALE", "2"}, {"ShiftAdvNCPress", "1"}, {"ShiftAdvNCPressWalls", "difference"}}},
+      // the paired form with the NC pressure's default wall treatment (ShiftAdvNCPressWalls=difference, the
+      // paper's and DualSPHysics': the free-surface type alone decides; see the still-water check below)
+      {"advanced_ale2_ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "2"}, {"ShiftAdvNCPress", "1"}}},
   };
   return f;
 }
@@ -244,14 +247,13 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       std::printf("KNOWN DEFECT (issue 10): still-water kinetic energy %.3g J at t = %.2f s against %.3g J after "
                   "settling (not asserted for divclean)\n", ke_late, t_late, ke_settled);
     } else if (form.name == "advanced_ale_ncp") {
-      // Known defect (issue 5, docs/stability.md): with the non-conservative pressure still water does not
-      // stay quiet: the kinetic energy grows from 1.2e-3 J after settling to 7.4e-3 J at t = 8 s (advanced +
-      // ALE alone stays within the bound; the paired ALE form changes nothing: 1.2e-3 -> 7.8e-3 J). Cause, found
-      // by measurement: the wall rule of non_conservative_pressure.hpp (symmetric form for particles with a wall
-      // neighbour): with ShiftAdvNCPressWalls=difference the same run settles at 2.4e-4 J and decays (x0.75 by
-      // t = 8 s): the seam between the two forms along the walls drives a slow circulation (1.3 cm/s down the
-      // side walls). Every other check is asserted. The advanced_ale2_ncp row runs with that setting and has
-      // the energy check asserted.
+      // Known defect (issue 5, docs/stability.md): with the NC pressure's wall rule (ShiftAdvNCPressWalls=
+      // symmetric, which this row needs for the plunge) still water does not stay quiet: the kinetic energy
+      // grows from 1.2e-3 J after settling to 7.4e-3 J at t = 8 s (the paired ALE form with the same rule:
+      // 1.2e-3 -> 7.8e-3 J). The seam between the two pressure forms along the walls drives a slow circulation
+      // (1.3 cm/s down the side walls); with the default (difference) the same run settles at 2.4e-4 J and
+      // decays (x0.75 by t = 8 s). Every other check is asserted; the advanced_ale2_ncp row runs with the
+      // default and has the energy check asserted.
       std::printf("KNOWN DEFECT (issue 5): still-water kinetic energy %.3g J at t = %.2f s against %.3g J after "
                   "settling with the NC pressure (not asserted)\n", ke_late, t_late, ke_settled);
     } else {

@@ -2,7 +2,7 @@
 // pressure formulation"; DualSPHysics ShiftAdvNCPress, reference §5.4). XML key: ShiftAdvNCPress=1 (needs
 // advanced shifting and its ALE terms).
 //
-//   interior particles (free-surface type 0, no wall neighbour, Shepard sum > 0.95, L_a invertible):
+//   interior particles (free-surface type 0, Shepard sum > 0.95, L_a invertible):
 //     (du_a/dt)_P = -(1/rho_a) L_a^-1 sum_b V_b (P_b - P_a) grad_a W_ab           first-order consistent
 //   all others (surface, near-surface, isolated, poorly supported):
 //     (du_a/dt)_P = -sum_b m_b (P_a + P_b)/(rho_a rho_b) grad_a W_ab             symmetric (pressure_gradient.hpp)
@@ -12,11 +12,14 @@
 // wall neighbours, with the wall pressures of the DBC particles. The difference form is not antisymmetric
 // in a, b, so it does not conserve momentum; near the surface the support is cut (and nothing there says
 // P = 0 beyond it), which is why those particles keep the symmetric form.
-// Particles with a wall neighbour keep the symmetric form too (a deviation from DualSPHysics, which uses its
-// free-surface type alone): with dynamic boundary particles the wall force *is* the symmetric pressure sum
-// (P_a + P_b) over the wall particles, which repels at equal pressures; the difference form has no such
-// force, and on PistonWaves (dp 0.015, h/dp 1.5 and 1.3, 12 s, GPU) fluid got behind the piston and the end
-// wall and left the density range (2 and 21 particles, all within 2h of a vertical wall, at 5-19 m/s).
+// Optional wall rule (ShiftAdvNCPressWalls=symmetric; the default, difference, is the paper's and DualSPHysics'
+// free-surface type alone): particles with a wall neighbour keep the symmetric form too. With dynamic boundary
+// particles the wall force *is* the symmetric pressure sum (P_a + P_b) over the wall particles, which repels
+// at equal pressures; the difference form has no such force, and on PistonWaves (dp 0.015, h/dp 1.5 and 1.3,
+// 12 s, GPU) with the seed's ALE form fluid got behind the piston and the end wall and left the density range
+// (2 and 21 particles, within 2h of a vertical wall, at 5-19 m/s). With the paired ALE form none is excluded
+// either way, and the rule's seam along the walls drives a circulation that makes still water gain energy
+// (docs/stability.md), hence the default.
 // A singular L (|det| <= 1e-3; L = I in a full support) falls back to the symmetric form (DualSPHysics
 // divides without a check). L is symmetric here because grad W is parallel to x_ab.
 #pragma once
@@ -47,7 +50,7 @@ struct NonConservativePressure {
   real shepard_min = real(0.95);
   real w0 = 0;  // W(0), for a's own term of the Shepard sum
   bool two_d = true;
-  bool symmetric_at_walls = true;  // Shoal's wall rule (above); false: DualSPHysics' rule
+  bool symmetric_at_walls = false;  // the wall rule (above), ShiftAdvNCPressWalls=symmetric
 
   // x_ab = x_a - x_b, grad_w = grad_factor * x_ab; symmetric_term: the symmetric pair acceleration of the
   // pressure of b on a.
