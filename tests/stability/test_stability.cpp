@@ -148,6 +148,18 @@ std::string head(const std::string& name, int dim, const std::string& params) {
           0, false};
 }
 
+// The same still water with Fourtakas' diffusion applied to every fluid particle over its fluid neighbours
+// (DensityDT=fourtakasfull) instead of to the inner fluid only (fourtakas, DualSPHysics' DDT2: a particle with a
+// wall in its support gets none). The seam DDT2 leaves 2h from the walls drives the slow circulation that,
+// without shifting, disorders the lattice from t ~ 9 s and lets the energy grow ~100x (docs/stability.md).
+[[maybe_unused]] HardCase still_water_long_ddt_all_fluid(double seconds) {
+  HardCase c = still_water_long(seconds);
+  c.name = "StillWaterLongDdtAllFluid";
+  const std::string from = param("DensityDT", "fourtakas"), to = param("DensityDT", "fourtakasfull");
+  c.xml.replace(c.xml.find(from), from.size(), to);
+  return c;
+}
+
 // SPHERIC Test 2 geometry (the shipped case) at dp = 0.05 through the impacts on the box and the far wall.
 [[maybe_unused]] HardCase dam_break_3d() {
   return {"DamBreak3DObstacle",
@@ -288,7 +300,7 @@ INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(
 class StabilitySlow : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
 const std::vector<HardCase>& slow_cases() {
-  static const std::vector<HardCase> c = {dam_break_3d(), still_water_long(60)};
+  static const std::vector<HardCase> c = {dam_break_3d(), still_water_long(60), still_water_long_ddt_all_fluid(60)};
   return c;
 }
 
