@@ -152,6 +152,8 @@ std::string head(const std::string& name, int dim, const std::string& params) {
 // (DensityDT=fourtakasfull) instead of to the inner fluid only (fourtakas, DualSPHysics' DDT2: a particle with a
 // wall in its support gets none). The seam DDT2 leaves 2h from the walls drives the slow circulation that,
 // without shifting, disorders the lattice from t ~ 9 s and lets the energy grow ~100x (docs/stability.md).
+// Without the seam the growth comes later and 10x smaller, but comes: the standard formulation FAILS here too
+// (1.3e-3 J at t = 54 s against 1.1e-4 J after settling, CPU, 2026-12-16) — part of the same open defect.
 [[maybe_unused]] HardCase still_water_long_ddt_all_fluid(double seconds) {
   HardCase c = still_water_long(seconds);
   c.name = "StillWaterLongDdtAllFluid";
