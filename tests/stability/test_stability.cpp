@@ -51,9 +51,10 @@ std::string param(const std::string& k, const std::string& v) {
   return "<parameter key=\"" + k + "\" value=\"" + v + "\"/>";
 }
 
-std::string head(const std::string& name, int dim, const std::string& params) {
+std::string head(const std::string& name, int dim, const std::string& params,
+                 const std::string& density_dt = "fourtakas") {
   return "<case name=\"" + name + "\" dim=\"" + std::to_string(dim) + "\"><parameters>" + param("Visco", "0.01") +
-         param("DensityDT", "fourtakas") + param("StepAlgorithm", "symplectic") + params + "</parameters>";
+         param("DensityDT", density_dt) + param("StepAlgorithm", "symplectic") + params + "</parameters>";
 }
 
 // 2D dam break (the shipped case, coarse) through the wall impact (t = 0.5 s) and the plunging jet that
@@ -120,10 +121,11 @@ std::string head(const std::string& name, int dim, const std::string& params) {
           0, false};
 }
 
-[[maybe_unused]] HardCase still_water_long(double seconds) {
-  return {"StillWaterLong",
-          head("StillWaterLong", 2, param("dp", "0.025") + param("hdp", "2.0") + param("coefsound", "20") +
-                                        param("TimeMax", std::to_string(seconds)) + param("TimeOut", "0.25")) +
+[[maybe_unused]] HardCase still_water_long(double seconds, const std::string& name = "StillWaterLong",
+                                           const std::string& density_dt = "fourtakas") {
+  return {name,
+          head(name, 2, param("dp", "0.025") + param("hdp", "2.0") + param("coefsound", "20") +
+                            param("TimeMax", std::to_string(seconds)) + param("TimeOut", "0.25"), density_dt) +
               "<geometry><domain min=\"-0.2 -0.2\" max=\"1.2 1\"/><tank min=\"0 0\" max=\"1 0.8\" layers=\"3\"/>"
               "<fluid min=\"0 0\" max=\"1 0.5\"/></geometry></case>",
           0, true};
@@ -155,11 +157,7 @@ std::string head(const std::string& name, int dim, const std::string& params) {
 // Without the seam the growth comes later and 10x smaller, but comes: the standard formulation FAILS here too
 // (1.3e-3 J at t = 54 s against 1.1e-4 J after settling, CPU, 2026-12-16) — part of the same open defect.
 [[maybe_unused]] HardCase still_water_long_ddt_all_fluid(double seconds) {
-  HardCase c = still_water_long(seconds);
-  c.name = "StillWaterLongDdtAllFluid";
-  const std::string from = param("DensityDT", "fourtakas"), to = param("DensityDT", "fourtakasfull");
-  c.xml.replace(c.xml.find(from), from.size(), to);
-  return c;
+  return still_water_long(seconds, "StillWaterLongDdtAllFluid", "fourtakasfull");
 }
 
 // SPHERIC Test 2 geometry (the shipped case) at dp = 0.05 through the impacts on the box and the far wall.
