@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Fourtakas density-diffusion residual D_a on a saved 2D still-water frame, by rows below the surface.
+
+usage: tools/ddt_residual.py RUN_DIR STEP [--delta 0.1]
+Evaluates D_a = sum_b delta 2h c0 (rho_a - rho_b + rho^H_ab) V_b (x_ab . grad W)/(r^2 + 0.01 h^2) over fluid
+neighbours (Wendland 2D, first-order rho^H_ab = rho0 |g| dz / c0^2) for DDT2 (a particle with a wall
+neighbour gets none) and DDT3 (all fluid), and the density's deviation from the hydrostatic field of the
+frame's surface level. Used for docs/stability.md ("The mismatch, measured"): a run made with
+DensityDT=none shows the discrete rest state that the diffusion would act on. All pairs (O(N^2)): for
+cases of a few thousand particles.
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import shoal_output as so  # noqa: E402
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("run")
+    ap.add_argument("step", type=int)
+    ap.add_argument("--delta", type=float, default=0.1)
+    ap.add_argument("--rows", type=int, default=20)
+    a = ap.parse_args(argv)
+    c = so.run_info(a.run)["constants"]
+    f = so.read_frame(os.path.join(a.run, "particles", f"step_{a.step:04d}.h5"))
+    x = f["position"][:, [0, 2]]
+    rho, fl = f["density"], f["type"] == 0
+    h, c0, rho0, dp, m, g = c["h"], c["c0"], c["rho0"], c["dp"], c["mass_fluid"], 9.81
+    d = x[:, None, :] - x[None, :, :]
+    r2 = (d ** 2).sum(-1)
+    r = np.sqrt(r2)
+    inside = (r > 0) & (r < 2 * h)
+    q = r / h
+    a_d = 7 / (4 * np.pi * h * h)
+    x_dot_gradw = np.where(inside, -5 * a_d / h ** 2 * (1 - q / 2) ** 3, 0) * r2
+    vol = m / rho
+    psi = rho[:, None] - rho[None, :] + rho0 * g * d[:, :, 1] / c0 ** 2
+    term = a.delta * 2 * h * c0 * psi * vol[None, :] * x_dot_gradw / (r2 + 0.01 * h * h + ~inside)
+    wall_nb = (inside & ~fl[None, :]).any(1)
+    d_full = np.where(fl, (term * fl[None, :]).sum(1), 0)
+    d_inner = np.where(fl & ~wall_nb, d_full, 0)
+    z = x[:, 1]
+    top = z[fl].max()
+    rho_h = rho0 * (1 + rho0 * g * (top + dp / 2 - z) / c["B"]) ** (1 / c["gamma"])
+    dev = rho - rho_h
+    row = np.round((top - z) / dp).astype(int)
+    print(f"frame {a.step}: {fl.sum()} fluid particles, surface row at z = {top:.4f} m")
+    print("row below surface | mean rho - rho_H (kg/m3) | mean D_a DDT2 (kg/m3/s) | mean D_a DDT3")
+    for k in range(a.rows):
+        s = fl & (row == k)
+        if s.any():
+            print(f"{k:3d} | {dev[s].mean():+.3e} | {d_inner[s].mean():+.3e} | {d_full[s].mean():+.3e}")
+    for name, dd in (("DDT2", d_inner), ("DDT3", d_full)):
+        i = np.argmax(np.abs(dd) * fl)
+        print(f"{name}: max |D_a| {abs(dd[i]):.3e} at x = {x[i, 0]:.3f}, z = {x[i, 1]:.3f} m")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
