@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""SPH velocity divergence recomputed from a 2D run's saved frames, split into interior and free-surface fluid.
+
+usage: tools/div_u_frames.py RUN_DIR [--times 0.15 0.3 0.5 0.75 1.0] [--shepard 0.95]
+div u_a = sum_b V_b (u_b - u_a) . grad_a W_ab over all neighbours (walls at rest), Wendland 2D; a fluid
+particle is interior when its Shepard sum sum_b V_b W_ab (self included) exceeds --shepard. Prints the RMS
+over all fluid, interior and surface particles at the frames nearest the given times: whether a change in
+the solver's RMS div u (diagnostics.csv) comes from the bulk or from the cut support at the surface
+(docs/validation.md, divergence cleaning at L/dx = 200). Neighbours by a cell grid in numpy.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import shoal_output as so  # noqa: E402
+
+
+def pairs(x, rc):
+    """All ordered pairs (i, j), i != j, closer than rc: indices, x_i - x_j and the distance."""
+    cell = np.floor((x - x.min(0)) / rc).astype(np.int64)
+    nx = cell[:, 0].max() + 3
+    key = (cell[:, 1] + 1) * nx + cell[:, 0] + 1
+    order = np.argsort(key)
+    sorted_keys = key[order]
+    ii, jj = [], []
+    for dz in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            nk = key + dz * nx + dx
+            lo = np.searchsorted(sorted_keys, nk, "left")
+            cnt = np.searchsorted(sorted_keys, nk, "right") - lo
+            ii.append(np.repeat(np.arange(len(x)), cnt))
+            jj.append(order[np.arange(cnt.sum()) + np.repeat(lo - np.cumsum(cnt) + cnt, cnt)])
+    i, j = np.concatenate(ii), np.concatenate(jj)
+    d = x[i] - x[j]
+    r = np.sqrt((d ** 2).sum(1))
+    keep = (r > 0) & (r < rc)
+    return i[keep], j[keep], d[keep], r[keep]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("run")
+    ap.add_argument("--times", type=float, nargs="+", default=[0.15, 0.3, 0.5, 0.75, 1.0])
+    ap.add_argument("--shepard", type=float, default=0.95)
+    a = ap.parse_args(argv)
+    c = so.run_info(a.run)["constants"]
+    h = c["h"]
+    a_d = 7 / (4 * np.pi * h * h)
+    frames = so.frames(a.run)
+    for want in a.times:
+        t, path = min(frames, key=lambda f: abs(f[0] - want))
+        f = so.read_frame(path)
+        x, fl = f["position"][:, [0, 2]], f["type"] == 0
+        u = np.where(fl[:, None], f["velocity"][:, [0, 2]], 0)
+        vol = c["mass_fluid"] / f["density"]
+        i, j, d, r = pairs(x, 2 * h)
+        q = r / h
+        grad_over_x = -5 * a_d / h ** 2 * (1 - q / 2) ** 3  # grad_a W_ab = grad_over_x (x_a - x_b)
+        w = a_d * (1 + 2 * q) * (1 - q / 2) ** 4
+        div = np.bincount(i, vol[j] * ((u[j] - u[i]) * d).sum(1) * grad_over_x, len(x))
+        shepard = np.bincount(i, vol[j] * w, len(x)) + vol * a_d
+        inner = fl & (shepard > a.shepard)
+        rms = lambda s: np.sqrt((div[s] ** 2).mean()) if s.any() else float("nan")  # noqa: E731
+        print(f"t = {t:.3f} s: RMS div u all fluid {rms(fl):.4f} 1/s, interior ({inner.sum()}) {rms(inner):.4f}, "
+              f"surface ({(fl & ~inner).sum()}) {rms(fl & ~inner):.4f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
