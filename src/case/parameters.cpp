@@ -30,6 +30,10 @@ std::vector<ParamDef> build_table() {
       {"DivCleanKp", P::Real, "0", 0, 1000, "-",
        "Divergence cleaning (Fourtakas et al. 2025): kappa of the local speed c_a = kappa sqrt(P_a/rho_a) "
        "that damps the psi field (0 = off; the paper uses 20). Symplectic only.", {}},
+      {"DivCleanSigma", P::Real, "0", 0, 1, "-",
+       "Floor of the divergence-cleaning damping as a fraction of c0: 1/tau = max(c_a, sigma c0)/h (Tricco & "
+       "Price's global rate sigma c0/h, which the seed quotes with sigma <= 0.3; DualSPHysics' GPU code uses 1). "
+       "0 = the paper's local rate c_a/h alone. Needs DivCleanKp > 0.", {}},
       {"hswl", P::Real, "0", 0, 1e5, "m", "Still-water height for c0 (0 = height of the fluid boxes).", {}},
       {"BackgroundPressure", P::Real, "0", 0, 1e9, "Pa",
        "Constant added to the Tait pressure, keeping it positive where the flow's own pressure is below the "

@@ -108,6 +108,9 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   if (f.divergence_cleaning() && f.step == StepAlgorithm::Verlet)
     fail("DivCleanKp", "divergence cleaning needs the Symplectic scheme (psi is integrated like the density there)",
          "set StepAlgorithm=symplectic, or DivCleanKp=0");
+  f.div_clean_sigma = p.number("DivCleanSigma");
+  if (f.div_clean_sigma > 0 && !f.divergence_cleaning())
+    fail("DivCleanSigma", "it sets the damping of divergence cleaning, which is off", "set DivCleanKp > 0, or DivCleanSigma=0");
   f.cfl = p.number("CFLnumber");
   f.dt_ini = p.number("DtIni") > 0 ? p.number("DtIni") : c.h / c.c0;
   f.dt_min = p.number("DtMin") > 0 ? p.number("DtMin") : p.number("CoefDtMin") * c.h / c.c0;

@@ -42,7 +42,8 @@ struct Formulation {
   bool shift_adv_ncpress = false;  // non-conservative pressure (advanced shifting + ALE only)
   bool advanced_shifting() const { return shifting == 4; }
   double shift_coef = -2, shift_tfs = 0;
-  double div_clean_kp = 0;  // divergence cleaning kappa (0 = off)
+  double div_clean_kp = 0;     // divergence cleaning kappa (0 = off)
+  double div_clean_sigma = 0;  // floor of its damping speed as a fraction of c0 (0 = local rate alone)
   bool divergence_cleaning() const { return div_clean_kp > 0; }
   bool shift_lind = false;
   StepAlgorithm step = StepAlgorithm::Symplectic;

@@ -29,8 +29,9 @@ struct Measured {
   long steps = 0;
 };
 
-Measured run_case(const std::string& name, double t_from, const std::string& kappa) {
-  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/" + name, {{"DivCleanKp", kappa}}));
+Measured run_case(const std::string& name, double t_from, const std::string& kappa, const std::string& sigma = "0") {
+  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/" + name,
+                           {{"DivCleanKp", kappa}, {"DivCleanSigma", kappa == "0" ? "0" : sigma}}));
   RunOptions opt;
   opt.quiet = true;
   opt.output_without_files = true;
@@ -71,6 +72,24 @@ TEST(DivergenceCleaning, TaylorGreenDecayUnchanged) {
   std::printf("Taylor-Green: E(t = 1) %.6g J without cleaning, %.6g J with (%+.2f %%)\n", off.energy, on.energy,
               100 * (on.energy / off.energy - 1));
   EXPECT_LT(std::abs(on.energy / off.energy - 1), 0.01);
+}
+
+// DivCleanSigma = 0.3 (a floor sigma c0 / h under the local damping rate; Tricco & Price's global rate, the
+// largest sigma the seed says keeps the physics): on the patch the local rate alone barely damps psi once the
+// impact pressure has gone (P ~ 0 without gravity). Measured at the shipped dp: RMS div u over t >= 0.1 s
+// 0.921 -> 0.235 1/s (3.9x, against 1.8x with sigma = 0); bound 3x for platform round-off. Taylor-Green
+// E(t = 1) with it: +0.15 % (the same 1 % bound as above).
+TEST(DivergenceCleaning, DampingFloorCleansThePatchMore) {
+  const Measured off = run_case("PatchTest2D.xml", 0.1, "0"), local = run_case("PatchTest2D.xml", 0.1, "10"),
+                 floored = run_case("PatchTest2D.xml", 0.1, "10", "0.3");
+  std::printf("patch: RMS div u %.4g (off), %.4g (local rate), %.4g (sigma 0.3): %.2fx and %.2fx less\n", off.div_u,
+              local.div_u, floored.div_u, off.div_u / local.div_u, off.div_u / floored.div_u);
+  EXPECT_GT(off.div_u / floored.div_u, 3.0);
+  EXPECT_LT(floored.div_u, local.div_u);
+  EXPECT_LT(floored.acoustic, local.acoustic);
+  const Measured tg_off = run_case("TaylorGreen2D.xml", 0, "0"), tg_on = run_case("TaylorGreen2D.xml", 0, "10", "0.3");
+  std::printf("Taylor-Green, sigma 0.3: E(t = 1) %+.2f %%\n", 100 * (tg_on.energy / tg_off.energy - 1));
+  EXPECT_LT(std::abs(tg_on.energy / tg_off.energy - 1), 0.01);
 }
 
 }  // namespace

@@ -205,6 +205,14 @@ TEST(Loader, DivergenceCleaningNeedsSymplectic) {
   EXPECT_NE(e.find("set StepAlgorithm=symplectic"), std::string::npos) << e;
 }
 
+TEST(Loader, DivergenceCleaningSigmaNeedsCleaning) {
+  std::string e = error_of(kGood, {{"DivCleanSigma", "0.3"}});
+  EXPECT_NE(e.find("parameter 'DivCleanSigma'"), std::string::npos) << e;
+  EXPECT_NE(e.find("set DivCleanKp > 0"), std::string::npos) << e;
+  e = error_of(kGood, {{"DivCleanKp", "10"}, {"StepAlgorithm", "symplectic"}, {"DivCleanSigma", "1.5"}});
+  EXPECT_NE(e.find("DivCleanSigma"), std::string::npos) << e;  // out of its range [0, 1]
+}
+
 TEST(Loader, AleTermsNeedAdvancedShifting) {
   const std::string e = error_of(kGood, {{"ShiftAdvALE", "1"}, {"Shifting", "full"}});
   EXPECT_NE(e.find("parameter 'ShiftAdvALE': the ALE terms correct advanced shifting"), std::string::npos) << e;

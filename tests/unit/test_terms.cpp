@@ -305,6 +305,18 @@ TEST(DivergenceCleaning, RateIsMinusCSquaredDivUMinusPsiOverTau) {
   EXPECT_NEAR(integrate::psi_corrector(1, 4, real(0.5)), 3, 1e-6);
 }
 
+// DivCleanSigma: the damping speed never falls below sigma c0 (c0 = 20 here, sigma = 0.3 -> 6 m/s); where the
+// local speed is larger it wins, so sigma = 0 leaves the paper's rate untouched.
+TEST(DivergenceCleaning, SigmaFloorsTheDampingSpeed) {
+  DivergenceCleaning c;
+  c.c0sq = 400; c.kappa = 20; c.inv_h = 100; c.floor_speed = real(0.3 * 20);
+  EXPECT_NEAR(c.local_speed(-5, real(1.0 / 1000)), 6, 1e-6);
+  EXPECT_NEAR(c.local_speed(0, real(1.0 / 1000)), 6, 1e-6);
+  EXPECT_NEAR(c.local_speed(50, real(1.0 / 1000)), 6, 1e-6);  // kappa sqrt(P/rho) = 4.47 < 6
+  EXPECT_NEAR(c.local_speed(2000, real(1.0 / 1000)), 20 * std::sqrt(2.0), 1e-4);
+  EXPECT_NEAR(c.rate(0, 2, c.local_speed(0, real(1.0 / 1000))), -2 * 6 * 100, 1e-3);
+}
+
 // BackgroundPressure adds a constant to the Tait pressure, and the inverse ignores it.
 TEST(TaitEos, BackgroundPressureIsAConstantOffset) {
   const TaitEos plain(1000, 7, 20), shifted(1000, 7, 20, 250);

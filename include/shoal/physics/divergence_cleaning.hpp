@@ -3,6 +3,9 @@
 //
 // A scalar psi per fluid particle (units m^2/s^2, initially 0) is coupled to the velocity:
 //   d psi_a/dt = -c0^2 (div u)_a - psi_a / tau_a,     1/tau_a = c_a / h,   c_a = kappa sqrt(max(P_a, 0)/rho_a)
+// Option DivCleanSigma = sigma > 0: c_a = max(kappa sqrt(max(P_a, 0)/rho_a), sigma c0), a floor at Tricco & Price's
+// global rate sigma c0/h (the seed quotes it, sigma <= 0.3 "or physics might be filtered out"); DualSPHysics' GPU
+// code uses sigma = 1. Where P ~ 0 (a patch after impact, no gravity) the local rate alone barely damps psi.
 //   d u_a/dt  += -(grad psi)_a
 // Taking the divergence of the momentum equation gives a damped wave equation for div u: compressions
 // travel away at c0 and decay at rate c_a/h, instead of ringing through the fluid as acoustic waves.
@@ -41,7 +44,7 @@ struct NoDivergenceCleaning {
 struct DivergenceCleaning {
   static constexpr bool active = true;
   static constexpr const char* name = "divergence cleaning (Fourtakas2025)";
-  real c0sq = 0, kappa = 0, inv_h = 0;
+  real c0sq = 0, kappa = 0, inv_h = 0, floor_speed = 0;  // floor_speed = sigma c0
 
   // Pair acceleration of fluid particle a: -m_b (psi_a / rho_b + psi_b / rho_a) grad_a W_ab.
   SHOAL_HD Vec3f pair(real psi_a, real psi_b, real mass_b, real inv_rho_a, real inv_rho_b, const Vec3f& grad_w,
@@ -49,9 +52,10 @@ struct DivergenceCleaning {
     const real psi_other = wall_b ? real(0) : psi_b;
     return grad_w * (-mass_b * (psi_a * inv_rho_b + psi_other * inv_rho_a));
   }
-  // c_a = kappa sqrt(max(P_a, 0) / rho_a).
+  // c_a = max(kappa sqrt(max(P_a, 0) / rho_a), sigma c0).
   SHOAL_HD real local_speed(real press, real inv_rho) const {
-    return press > 0 ? kappa * std::sqrt(press * inv_rho) : real(0);
+    const real local = press > 0 ? kappa * std::sqrt(press * inv_rho) : real(0);
+    return local > floor_speed ? local : floor_speed;
   }
   // d psi_a / dt from the continuity sum div_sum = sum_b V_b u_ab . grad_a W_ab = -(div u)_a.
   SHOAL_HD real rate(real div_sum, real psi_a, real speed) const { return c0sq * div_sum - psi_a * speed * inv_h; }

@@ -43,6 +43,7 @@ auto with_cleaning(const SimulationSetup& s, F&& f, const K& k, const V& v, cons
   DivergenceCleaning clean;
   clean.c0sq = real(s.constants.c0 * s.constants.c0);
   clean.kappa = real(s.formulation.div_clean_kp);
+  clean.floor_speed = real(s.formulation.div_clean_sigma * s.constants.c0);
   clean.inv_h = real(1.0 / s.constants.h);
   return build(s, f, k, v, d, sh, ale, pr, clean);
 }
