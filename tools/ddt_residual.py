@@ -20,6 +20,23 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import shoal_output as so  # noqa: E402
 
 
+def fourtakas_residual(x, rho, fluid, h, c0, rho0, vol, delta=0.1, g=9.81):
+    """D_a of every particle (0 for walls) for DDT2 (inner fluid only) and DDT3 (all fluid), over fluid pairs."""
+    d = x[:, None, :] - x[None, :, :]
+    r2 = (d ** 2).sum(-1)
+    r = np.sqrt(r2)
+    inside = (r > 0) & (r < 2 * h)
+    q = r / h
+    a_d = 7 / (4 * np.pi * h * h)
+    x_dot_gradw = np.where(inside, -5 * a_d / h ** 2 * (1 - q / 2) ** 3, 0) * r2
+    psi = rho[:, None] - rho[None, :] + rho0 * g * d[:, :, 1] / c0 ** 2
+    term = delta * 2 * h * c0 * psi * vol[None, :] * x_dot_gradw / (r2 + 0.01 * h * h + ~inside)
+    wall_nb = (inside & ~fluid[None, :]).any(1)
+    d_full = np.where(fluid, (term * fluid[None, :]).sum(1), 0)
+    d_inner = np.where(fluid & ~wall_nb, d_full, 0)
+    return d_inner, d_full
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("run")
@@ -32,19 +49,7 @@ def main(argv=None):
     x = f["position"][:, [0, 2]]
     rho, fl = f["density"], f["type"] == 0
     h, c0, rho0, dp, m, g = c["h"], c["c0"], c["rho0"], c["dp"], c["mass_fluid"], 9.81
-    d = x[:, None, :] - x[None, :, :]
-    r2 = (d ** 2).sum(-1)
-    r = np.sqrt(r2)
-    inside = (r > 0) & (r < 2 * h)
-    q = r / h
-    a_d = 7 / (4 * np.pi * h * h)
-    x_dot_gradw = np.where(inside, -5 * a_d / h ** 2 * (1 - q / 2) ** 3, 0) * r2
-    vol = m / rho
-    psi = rho[:, None] - rho[None, :] + rho0 * g * d[:, :, 1] / c0 ** 2
-    term = a.delta * 2 * h * c0 * psi * vol[None, :] * x_dot_gradw / (r2 + 0.01 * h * h + ~inside)
-    wall_nb = (inside & ~fl[None, :]).any(1)
-    d_full = np.where(fl, (term * fl[None, :]).sum(1), 0)
-    d_inner = np.where(fl & ~wall_nb, d_full, 0)
+    d_inner, d_full = fourtakas_residual(x, rho, fl, h, c0, rho0, m / rho, a.delta)
     z = x[:, 1]
     top = z[fl].max()
     rho_h = rho0 * (1 + rho0 * g * (top + dp / 2 - z) / c["B"]) ** (1 / c["gamma"])

@@ -40,6 +40,18 @@ def pairs(x, rc):
     return i[keep], j[keep], d[keep], r[keep]
 
 
+def div_u(x, u, vol, h):
+    """SPH div u_a = sum_b V_b (u_b - u_a) . grad_a W_ab (Wendland 2D) and the Shepard sum of every particle."""
+    a_d = 7 / (4 * np.pi * h * h)
+    i, j, d, r = pairs(x, 2 * h)
+    q = r / h
+    grad_over_x = -5 * a_d / h ** 2 * (1 - q / 2) ** 3  # grad_a W_ab = grad_over_x (x_a - x_b)
+    w = a_d * (1 + 2 * q) * (1 - q / 2) ** 4
+    div = np.bincount(i, vol[j] * ((u[j] - u[i]) * d).sum(1) * grad_over_x, len(x))
+    shepard = np.bincount(i, vol[j] * w, len(x)) + vol * a_d
+    return div, shepard
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("run")
@@ -48,7 +60,6 @@ def main(argv=None):
     a = ap.parse_args(argv)
     c = so.run_info(a.run)["constants"]
     h = c["h"]
-    a_d = 7 / (4 * np.pi * h * h)
     frames = so.frames(a.run)
     for want in a.times:
         t, path = min(frames, key=lambda f: abs(f[0] - want))
@@ -56,12 +67,7 @@ def main(argv=None):
         x, fl = f["position"][:, [0, 2]], f["type"] == 0
         u = np.where(fl[:, None], f["velocity"][:, [0, 2]], 0)
         vol = c["mass_fluid"] / f["density"]
-        i, j, d, r = pairs(x, 2 * h)
-        q = r / h
-        grad_over_x = -5 * a_d / h ** 2 * (1 - q / 2) ** 3  # grad_a W_ab = grad_over_x (x_a - x_b)
-        w = a_d * (1 + 2 * q) * (1 - q / 2) ** 4
-        div = np.bincount(i, vol[j] * ((u[j] - u[i]) * d).sum(1) * grad_over_x, len(x))
-        shepard = np.bincount(i, vol[j] * w, len(x)) + vol * a_d
+        div, shepard = div_u(x, u, vol, h)
         inner = fl & (shepard > a.shepard)
         rms = lambda s: np.sqrt((div[s] ** 2).mean()) if s.any() else float("nan")  # noqa: E731
         print(f"t = {t:.3f} s: RMS div u all fluid {rms(fl):.4f} 1/s, interior ({inner.sum()}) {rms(inner):.4f}, "
