@@ -5,9 +5,10 @@
 // fluid particles of the SPH div u (solver diagnostics), averaged (RMS) over the output steps after the first
 // acoustic transit (patch t >= 0.1 s, jet t >= 5 ms), and the RMS of the pressure left after the hydrostatic
 // part (zero gravity here: the RMS pressure).
-// Tolerances, from measurement (docs/validation.md): the paper reports a 10x reduction of div u; Shoal at
-// these resolutions measures 1.78x (patch) and 2.32x (jet), and 1.5x-1.95x on the patch over kappa = 3..20,
-// so the 10x is NOT reproduced (an open point of issue 6). The test guards what is measured with a margin
+// Tolerances, from measurement (docs/validation.md): issue 6 asks for 10x less div u (as the paper's claim; the
+// seed's slides give no factor); Shoal at these resolutions measures 1.78x (patch) and 2.32x (jet), 1.5x-1.95x on
+// the patch over kappa = 3..20, 3.4x at the paper's L/dx = 200 after the first acoustic transit, and at most 6.4x
+// with a damping floor (DivCleanSigma, below), so the 10x is NOT reproduced (an open point of issue 6). The test guards what is measured with a margin
 // for platform round-off: at least 1.5x less div u, and less acoustic pressure (measured 2360 -> 1390 Pa,
 // 15840 -> 8940 Pa). Taylor-Green (theory: exp(-16 pi^2 nu t)) must keep its energy decay: E(t = 1) changes
 // by less than 1 % with cleaning (issue 6's bound; measured +0.07 %; kappa = 20 changes it by +1.6 %).
