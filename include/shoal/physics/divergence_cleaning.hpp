@@ -3,10 +3,10 @@
 //
 // A scalar psi per fluid particle (units m^2/s^2, initially 0) is coupled to the velocity:
 //   d psi_a/dt = -c0^2 (div u)_a - psi_a / tau_a,     1/tau_a = c_a / h,   c_a = kappa sqrt(max(P_a, 0)/rho_a)
+//   d u_a/dt  += -(grad psi)_a
 // Option DivCleanSigma = sigma > 0: c_a = max(kappa sqrt(max(P_a, 0)/rho_a), sigma c0), a floor at Tricco & Price's
 // global rate sigma c0/h (the seed quotes it, sigma <= 0.3 "or physics might be filtered out"); DualSPHysics' GPU
 // code uses sigma = 1. Where P ~ 0 (a patch after impact, no gravity) the local rate alone barely damps psi.
-//   d u_a/dt  += -(grad psi)_a
 // Taking the divergence of the momentum equation gives a damped wave equation for div u: compressions
 // travel away at c0 and decay at rate c_a/h, instead of ringing through the fluid as acoustic waves.
 //
