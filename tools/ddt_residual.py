@@ -6,8 +6,8 @@ Evaluates D_a = sum_b delta 2h c0 (rho_a - rho_b + rho^H_ab) V_b (x_ab . grad W)
 neighbours (Wendland 2D, first-order rho^H_ab = rho0 |g| dz / c0^2) for DDT2 (a particle with a wall
 neighbour gets none) and DDT3 (all fluid), and the density's deviation from the hydrostatic field of the
 frame's surface level. Used for docs/stability.md ("The mismatch, measured"): a run made with
-DensityDT=none shows the discrete rest state that the diffusion would act on. All pairs (O(N^2)): for
-cases of a few thousand particles.
+DensityDT=none shows the discrete rest state that the diffusion would act on. Neighbours and kernel:
+tools/sph_sums.py.
 """
 import argparse
 import json
@@ -18,21 +18,18 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import shoal_output as so  # noqa: E402
+from sph_sums import pairs, wendland_2d  # noqa: E402
 
 
 def fourtakas_residual(x, rho, fluid, h, c0, rho0, vol, delta=0.1, g=9.81):
     """D_a of every particle (0 for walls) for DDT2 (inner fluid only) and DDT3 (all fluid), over fluid pairs."""
-    d = x[:, None, :] - x[None, :, :]
-    r2 = (d ** 2).sum(-1)
-    r = np.sqrt(r2)
-    inside = (r > 0) & (r < 2 * h)
-    q = r / h
-    a_d = 7 / (4 * np.pi * h * h)
-    x_dot_gradw = np.where(inside, -5 * a_d / h ** 2 * (1 - q / 2) ** 3, 0) * r2
-    psi = rho[:, None] - rho[None, :] + rho0 * g * d[:, :, 1] / c0 ** 2
-    term = delta * 2 * h * c0 * psi * vol[None, :] * x_dot_gradw / (r2 + 0.01 * h * h + ~inside)
-    wall_nb = (inside & ~fluid[None, :]).any(1)
-    d_full = np.where(fluid, (term * fluid[None, :]).sum(1), 0)
+    i, j, d, r = pairs(x, 2 * h)
+    _, grad_over_x = wendland_2d(r, h)
+    fluid_pair = fluid[j]
+    psi = rho[i] - rho[j] + rho0 * g * d[:, 1] / c0 ** 2
+    term = delta * 2 * h * c0 * psi * vol[j] * grad_over_x * r * r / (r * r + 0.01 * h * h)
+    d_full = np.where(fluid, np.bincount(i, term * fluid_pair, len(x)), 0)
+    wall_nb = np.bincount(i, ~fluid_pair, len(x)) > 0
     d_inner = np.where(fluid & ~wall_nb, d_full, 0)
     return d_inner, d_full
 

@@ -6,7 +6,7 @@ div u_a = sum_b V_b (u_b - u_a) . grad_a W_ab over all neighbours (walls at rest
 particle is interior when its Shepard sum sum_b V_b W_ab (self included) exceeds --shepard. Prints the RMS
 over all fluid, interior and surface particles at the frames nearest the given times: whether a change in
 the solver's RMS div u (diagnostics.csv) comes from the bulk or from the cut support at the surface
-(docs/validation.md, divergence cleaning at L/dx = 200). Neighbours by a cell grid in numpy.
+(docs/validation.md, divergence cleaning at L/dx = 200). Neighbours and kernel: tools/sph_sums.py.
 """
 import argparse
 import os
@@ -16,39 +16,15 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import shoal_output as so  # noqa: E402
-
-
-def pairs(x, rc):
-    """All ordered pairs (i, j), i != j, closer than rc: indices, x_i - x_j and the distance."""
-    cell = np.floor((x - x.min(0)) / rc).astype(np.int64)
-    nx = cell[:, 0].max() + 3
-    key = (cell[:, 1] + 1) * nx + cell[:, 0] + 1
-    order = np.argsort(key)
-    sorted_keys = key[order]
-    ii, jj = [], []
-    for dz in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            nk = key + dz * nx + dx
-            lo = np.searchsorted(sorted_keys, nk, "left")
-            cnt = np.searchsorted(sorted_keys, nk, "right") - lo
-            ii.append(np.repeat(np.arange(len(x)), cnt))
-            jj.append(order[np.arange(cnt.sum()) + np.repeat(lo - np.cumsum(cnt) + cnt, cnt)])
-    i, j = np.concatenate(ii), np.concatenate(jj)
-    d = x[i] - x[j]
-    r = np.sqrt((d ** 2).sum(1))
-    keep = (r > 0) & (r < rc)
-    return i[keep], j[keep], d[keep], r[keep]
+from sph_sums import pairs, self_weight_2d, wendland_2d  # noqa: E402
 
 
 def div_u(x, u, vol, h):
     """SPH div u_a = sum_b V_b (u_b - u_a) . grad_a W_ab (Wendland 2D) and the Shepard sum of every particle."""
-    a_d = 7 / (4 * np.pi * h * h)
     i, j, d, r = pairs(x, 2 * h)
-    q = r / h
-    grad_over_x = -5 * a_d / h ** 2 * (1 - q / 2) ** 3  # grad_a W_ab = grad_over_x (x_a - x_b)
-    w = a_d * (1 + 2 * q) * (1 - q / 2) ** 4
+    w, grad_over_x = wendland_2d(r, h)  # grad_a W_ab = grad_over_x (x_a - x_b)
     div = np.bincount(i, vol[j] * ((u[j] - u[i]) * d).sum(1) * grad_over_x, len(x))
-    shepard = np.bincount(i, vol[j] * w, len(x)) + vol * a_d
+    shepard = np.bincount(i, vol[j] * w, len(x)) + vol * self_weight_2d(h)
     return div, shepard
 
 

@@ -1,4 +1,4 @@
-"""pytest for the frame diagnostics tools/div_u_frames.py and tools/ddt_residual.py on synthetic particle sets
+"""pytest for the frame diagnostics tools/div_u_frames.py, tools/ddt_residual.py and tools/sph_sums.py on synthetic particle sets
 with known answers."""
 import os
 import sys
@@ -9,6 +9,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 import ddt_residual  # noqa: E402
 import div_u_frames  # noqa: E402
+import sph_sums  # noqa: E402
 
 
 def lattice(n, dp):
@@ -20,7 +21,7 @@ def lattice(n, dp):
 def test_pairs_match_brute_force():
     rng = np.random.default_rng(3)
     x = rng.uniform(0, 1, size=(300, 2))
-    i, j, d, r = div_u_frames.pairs(x, 0.12)
+    i, j, d, r = sph_sums.pairs(x, 0.12)
     got = set(zip(i.tolist(), j.tolist()))
     dist = np.sqrt(((x[:, None, :] - x[None, :, :]) ** 2).sum(-1))
     want = {(a, b) for a, b in zip(*np.nonzero((dist > 0) & (dist < 0.12)))}
