@@ -65,10 +65,12 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/neighbours/cell_list.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/setup.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/simulation.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/restart.cpp
   ${CMAKE_SOURCE_DIR}/src/backends/cpu/cpu_backend.cpp
   ${CMAKE_SOURCE_DIR}/src/output/atomic_file.cpp
   ${CMAKE_SOURCE_DIR}/src/output/particle_writer.cpp
   ${CMAKE_SOURCE_DIR}/src/output/run_report.cpp
+  ${CMAKE_SOURCE_DIR}/src/output/checkpoint.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/surge_front.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/gauges.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/diagnostics.cpp

@@ -19,7 +19,7 @@ namespace {
 struct CommandLine {
   std::string command, case_file, out_dir;
   std::vector<std::pair<std::string, std::string>> overrides;
-  bool quiet = false, markdown = false;
+  bool quiet = false, markdown = false, restart = false;
   long max_steps = -1;
 };
 
@@ -42,6 +42,7 @@ CommandLine parse(const std::vector<std::string>& args) {
     else if (a == "--gpu") cl.overrides.push_back({"gpu", value()});
     else if (a == "--quiet" || a == "-q") cl.quiet = true;
     else if (a == "--markdown") cl.markdown = true;
+    else if (a == "--restart") cl.restart = true;
     else if (a == "--max-steps") {
       const std::string v = value();
       char* end = nullptr;
@@ -113,6 +114,7 @@ int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
   opt.quiet = cl.quiet;
   opt.max_steps = cl.max_steps;
   opt.stop = stop;
+  opt.restart = cl.restart;
   make_directories(opt.out_dir);
   const RunSummary s = sim.run(opt);
   if (!cl.quiet) std::cerr << "output in " << opt.out_dir << "/ (particles.xdmf, run.json, log.txt)\n";
@@ -123,6 +125,7 @@ int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
 
 std::string usage() {
   return "usage: shoal run CASE.xml [-o DIR] [--set key=value]... [--threads N] [--backend cpu|cuda] [--gpu N] [--quiet] [--max-steps N]\n"
+         "                 [--restart]   (go on from DIR/checkpoint.bin; --set TimeMax=T runs it further)\n"
          "       shoal check CASE.xml [--set key=value]...\n"
          "       shoal params [--markdown]\n"
          "       shoal version\n"

@@ -176,11 +176,15 @@ const char* DiagnosticsRecorder::header() {
          "excluded_density,excluded_position,penetrations,non_finite\n";
 }
 
-DiagnosticsRecorder::DiagnosticsRecorder(const CaseSpec& spec, const SimulationSetup& setup, const std::string& dir)
+DiagnosticsRecorder::DiagnosticsRecorder(const CaseSpec& spec, const SimulationSetup& setup, const std::string& dir,
+                                         double resume_time, const DiagnosticsSummary& resume_summary)
     : spec_(&spec), setup_(setup) {
+  if (resume_time >= 0) summary_ = resume_summary;
   if (dir.empty()) return;
-  file_ = std::make_unique<std::ofstream>(dir + "/diagnostics.csv");
-  *file_ << header();
+  const std::string path = dir + "/diagnostics.csv";
+  const bool append = resume_time >= 0 && keep_csv_rows_until(path, resume_time);
+  file_ = std::make_unique<std::ofstream>(path, append ? std::ios::app : std::ios::trunc);
+  if (!append) *file_ << header();
   file_->flush();
 }
 

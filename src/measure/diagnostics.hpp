@@ -60,8 +60,11 @@ struct DiagnosticsSummary {
 
 class DiagnosticsRecorder {
  public:
-  // dir empty: rows are kept in memory only.
-  DiagnosticsRecorder(const CaseSpec& spec, const SimulationSetup& setup, const std::string& dir);
+  // dir empty: rows are kept in memory only. resume_time >= 0: a restart at that time with the summary of
+  // the run so far; diagnostics.csv keeps its rows up to resume_time and is appended to (rows() holds only
+  // the new ones).
+  DiagnosticsRecorder(const CaseSpec& spec, const SimulationSetup& setup, const std::string& dir,
+                      double resume_time = -1, const DiagnosticsSummary& resume_summary = {});
   const Diagnostics& record(double time, long step, const Particles& p, std::size_t excluded_density,
                             std::size_t excluded_position);
   const DiagnosticsSummary& summary() const { return summary_; }

@@ -129,19 +129,23 @@ std::vector<double> GaugeRecorder::evaluate(const GaugeSpec& g, const Constants&
   return probe_row(g, probe[0], c, sums.data());
 }
 
-GaugeRecorder::GaugeRecorder(const GaugeSet& set, const Constants& c, const std::string& dir)
-    : constants_(c), context_(make_probe_context(c)), interval_(set.interval) {
+GaugeRecorder::GaugeRecorder(const GaugeSet& set, const Constants& c, const std::string& dir, double resume_time,
+                             double resume_next)
+    : constants_(c), context_(make_probe_context(c)), interval_(set.interval), next_(resume_time >= 0 ? resume_next : 0) {
   if (!dir.empty() && !set.gauges.empty()) make_directories(dir + "/gauges");
   for (const auto& spec : set.gauges) {
     Gauge g;
     g.spec = spec;
     if (!dir.empty()) {
       const std::string path = dir + "/gauges/" + spec.name + ".csv";
-      g.file = std::make_unique<std::ofstream>(path, std::ios::trunc);
+      const bool append = resume_time >= 0 && keep_csv_rows_until(path, resume_time);
+      g.file = std::make_unique<std::ofstream>(path, append ? std::ios::app : std::ios::trunc);
       if (!*g.file) throw std::runtime_error("cannot write " + path);
-      const auto cols = columns(spec.kind);
-      for (std::size_t i = 0; i < cols.size(); ++i) *g.file << (i ? "," : "") << cols[i];
-      *g.file << "\n" << std::flush;
+      if (!append) {
+        const auto cols = columns(spec.kind);
+        for (std::size_t i = 0; i < cols.size(); ++i) *g.file << (i ? "," : "") << cols[i];
+        *g.file << "\n" << std::flush;
+      }
       g.file->precision(9);
     }
     probes_.push_back(make_probe(spec, c));

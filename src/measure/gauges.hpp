@@ -38,8 +38,12 @@ std::vector<double> probe_row(const GaugeSpec& g, const GaugeProbe& p, const Con
 
 class GaugeRecorder {
  public:
-  // dir: the run directory (gauges/ is created in it); empty: keep rows in memory only.
-  GaugeRecorder(const GaugeSet& set, const Constants& c, const std::string& dir);
+  // dir: the run directory (gauges/ is created in it); empty: keep rows in memory only. resume_time >= 0:
+  // a restart at that time, whose next sample is due at resume_next: the files keep their rows up to
+  // resume_time and are appended to (rows() holds only the new ones).
+  GaugeRecorder(const GaugeSet& set, const Constants& c, const std::string& dir, double resume_time = -1,
+                double resume_next = 0);
+  double next_time() const { return next_; }
   bool empty() const { return gauges_.empty(); }
   bool due(double t) const { return !gauges_.empty() && t >= next_ * (1 - 1e-12); }
   // Writes a row per gauge from the accumulators a backend computed for probes() (Backend::gauge_sums).

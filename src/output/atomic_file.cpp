@@ -1,6 +1,9 @@
 #include "output/atomic_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -30,6 +33,22 @@ void make_directories(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec) throw std::runtime_error("cannot create directory " + path + ": " + ec.message());
+}
+
+bool keep_csv_rows_until(const std::string& path, double time) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string line, kept;
+  bool header = true;
+  // Times are written with 9 significant digits: a row at the restart time itself is kept.
+  const double limit = time + 1e-8 * std::max(1.0, std::fabs(time));
+  while (std::getline(in, line)) {
+    if (header || std::strtod(line.c_str(), nullptr) <= limit) kept += line + "\n";
+    header = false;
+  }
+  in.close();
+  write_file_atomic(path, kept);
+  return true;
 }
 
 }  // namespace shoal

@@ -95,6 +95,11 @@ void ParticleWriter::write(const Particles& p, const Constants& c, double time, 
   write_xdmf();
 }
 
+void ParticleWriter::resume(const std::vector<FrameRecord>& frames) {
+  frames_ = frames;
+  write_xdmf();  // frames written after the checkpoint (a run killed between the two) drop out of the index
+}
+
 void ParticleWriter::write_xdmf() const {
   std::ostringstream x;
   x.precision(17);

@@ -19,17 +19,27 @@ struct ParticleFrame {  // what one HDF5 step file holds, as read back
   std::vector<real> pressure;
 };
 
+// One written frame, as particles.xdmf lists it (a restart hands the list back to a new writer).
+struct FrameRecord {
+  std::string file;
+  double time = 0;
+  std::size_t n = 0;
+  bool surface = false;
+};
+
 class ParticleWriter {
  public:
   explicit ParticleWriter(std::string run_dir);
   void write(const Particles& p, const Constants& c, double time, long step);
   int frames() const { return int(frames_.size()); }
+  const std::vector<FrameRecord>& frame_list() const { return frames_; }
+  // Restart: the frames an earlier run wrote (later files of the same names are overwritten as the run goes on).
+  void resume(const std::vector<FrameRecord>& frames);
 
  private:
-  struct Frame { std::string file; double time; std::size_t n; bool surface; };
   void write_xdmf() const;
   std::string dir_;
-  std::vector<Frame> frames_;
+  std::vector<FrameRecord> frames_;
 };
 
 ParticleFrame read_particle_frame(const std::string& h5_path);

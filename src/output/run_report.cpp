@@ -38,7 +38,8 @@ void write_run_json(const std::string& path, const Simulation& sim, const RunSum
   Json timing = Json::object();
   timing.set("steps", s.steps).set("simulated_time_s", s.time).set("wall_s", s.wall_s)
       .set("particle_steps_per_s", s.particle_steps_per_s()).set("dt_min_s", s.dt_min).set("dt_max_s", s.dt_max)
-      .set("dt_min_hits", s.dt_min_hits).set("outputs", s.outputs);
+      .set("dt_min_hits", s.dt_min_hits).set("outputs", s.outputs).set("restarts", s.restarts)
+      .set("last_restart_time_s", s.restart_time);
   const DiagnosticsSummary& d = s.diagnostics;
   Json diagnostics = Json::object();
   diagnostics.set("output_steps", d.rows).set("rho_ratio_min", d.rows ? d.rho_ratio_min : 0.0)

@@ -23,6 +23,9 @@ struct Particles {
   // 1 near the surface, 2 surface, 3 isolated; the unit normal (zero for interior particles).
   std::vector<std::uint8_t> surface_type;
   std::vector<Vec3f> surface_normal;
+  // Divergence cleaning's psi (m^2/s^2; with DivCleanKp > 0 only, empty otherwise): state of the time
+  // loop that output does not show but a restart needs.
+  std::vector<real> psi;
 
   std::size_t size() const { return pos.size(); }
   void push(const Vec3d& p, const Vec3f& v, real density, std::uint8_t t, std::uint32_t i, std::uint8_t b = 0) {

@@ -12,7 +12,9 @@
 #include "case/generate.hpp"
 #include "measure/gauges.hpp"
 #include "solver/motion.hpp"
+#include "solver/restart.hpp"
 #include "output/log.hpp"
+#include "output/checkpoint.hpp"
 #include "output/particle_writer.hpp"
 #include "output/run_report.hpp"
 #include "shoal/core/error.hpp"
@@ -117,13 +119,38 @@ RunSummary Simulation::run(const RunOptions& opt) {
   s.dt_min = std::numeric_limits<double>::infinity();
   s.status = "running";
   excluded_.clear();
-  backend_->upload(initial_);
+  Checkpoint resume;
+  const std::string ck_path = checkpoint_path(opt.out_dir);
+  if (opt.restart) {
+    if (!files) throw std::logic_error("a restart needs the run directory");
+    resume = read_checkpoint(ck_path);
+    check_restart_matches(resume, ck_path, spec_.params, initial_);
+    excluded_ = resume.excluded;
+    s.dt_min = resume.dt_min > 0 ? resume.dt_min : s.dt_min;
+    s.dt_max = resume.dt_max;
+    s.dt_min_hits = resume.dt_min_hits;
+    s.excluded_density = resume.excluded_density;
+    s.excluded_position = resume.excluded_position;
+    s.diagnostics = resume.diagnostics;
+    s.restarts = resume.restarts + 1;
+    s.restart_time = resume.time;
+    backend_->upload(particles_to_resume(resume, initial_));
+  } else {
+    backend_->upload(initial_);
+  }
   log.line("shoal " + std::string(shoal_version()) + ": " + spec_.file + " (" + std::to_string(s.particles_initial) +
            " particles, " + std::to_string(s.fluid_initial) + " fluid)");
   log.line("backend: " + backend_->name());
+  if (opt.restart) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "restart %d from %s: t = %.6f s, step %ld, %zu particles", s.restarts,
+                  ck_path.c_str(), resume.time, resume.step, backend_->size());
+    log.line(buf);
+  }
 
   long last_written = -1;
-  GaugeRecorder gauges(spec_.gauges, c, files ? opt.out_dir : "");
+  const double resume_time = opt.restart ? resume.time : -1;
+  GaugeRecorder gauges(spec_.gauges, c, files ? opt.out_dir : "", resume_time, resume.gauge_next);
   std::vector<double> gauge_sums;
   std::vector<Vec3d> body_disp(spec_.motions.size()), body_vel(spec_.motions.size());
   const auto move_bodies = [&](double t) {
@@ -143,10 +170,43 @@ RunSummary Simulation::run(const RunOptions& opt) {
   for (const auto& m : spec_.motions)
     for (const auto& w : motion_warnings(m)) log.line(w);
 
-  DiagnosticsRecorder diagnostics(spec_, setup_, files ? opt.out_dir : "");
+  DiagnosticsRecorder diagnostics(spec_, setup_, files ? opt.out_dir : "", resume_time, resume.diagnostics);
+  if (opt.restart) writer->resume(resume.frames);
   const auto record_diagnostics = [&](double t, long step) {
     diagnostics.record(t, step, current_, s.excluded_density, s.excluded_position);
     s.diagnostics = diagnostics.summary();
+  };
+  const auto start = clock::now();
+  const double wall_before = opt.restart ? resume.wall_s : 0;
+  const auto wall_now = [&] { return wall_before + std::chrono::duration<double>(clock::now() - start).count(); };
+  double t = opt.restart ? resume.time : 0;
+  long step = opt.restart ? resume.step : 0;
+  const double t_begin = t;
+  const long step_begin = step;
+  // The next output time; a restart with another TimeOut counts from the restart time.
+  double next_out = rs.time_out;
+  if (opt.restart)
+    next_out = resume.time_out == rs.time_out ? resume.next_out : t + rs.time_out;
+  double dt_next = f.dt_fixed > 0 ? f.dt_fixed : (opt.restart && resume.dt_next > 0 ? resume.dt_next : f.dt_ini);
+  // Verlet: the backend keeps no state before the checkpoint, so a restart begins with an Euler step (as
+  // every VerletSteps-th step is); Symplectic goes on as if never stopped.
+  int verlet_counter = opt.restart ? std::max(f.verlet_steps - 1, 0) : 0;
+
+  const auto save_checkpoint = [&] {
+    Checkpoint ck;
+    ck.time = t; ck.step = step; ck.next_out = next_out; ck.time_out = rs.time_out;
+    ck.gauge_next = gauges.next_time(); ck.dt_next = dt_next;
+    ck.wall_s = wall_now(); ck.dt_min = std::isfinite(s.dt_min) ? s.dt_min : 0; ck.dt_max = s.dt_max;
+    ck.dt_min_hits = s.dt_min_hits;
+    ck.particles_initial = s.particles_initial; ck.fluid_initial = s.fluid_initial;
+    ck.excluded_density = s.excluded_density; ck.excluded_position = s.excluded_position;
+    ck.restarts = s.restarts;
+    ck.diagnostics = s.diagnostics;
+    ck.frames = writer->frame_list();
+    ck.excluded = excluded_;
+    ck.params = physics_parameters(spec_.params);
+    ck.particles = current_;
+    write_checkpoint(ck_path, ck);
   };
   const auto write_outputs = [&](double t, long step) {
     if (!files && !opt.output_without_files) return;
@@ -157,8 +217,12 @@ RunSummary Simulation::run(const RunOptions& opt) {
     if (!files) return;
     writer->write(current_, c, t, step);
     s.outputs = writer->frames();
+    s.steps = step;
+    s.time = t;
+    s.wall_s = wall_now();
     write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);
     write_run_json(opt.out_dir + "/run.json", *this, s);
+    save_checkpoint();
   };
   const auto choose_dt = [&](double dt_cfl) {
     if (f.dt_fixed > 0) return f.dt_fixed;
@@ -167,16 +231,14 @@ RunSummary Simulation::run(const RunOptions& opt) {
     return dt_cfl;
   };
 
-  const auto start = clock::now();
   auto last_progress = start;
-  double t = 0;
-  long step = 0;
-  double next_out = rs.time_out;
-  double dt_next = f.dt_fixed > 0 ? f.dt_fixed : f.dt_ini;
-  int verlet_counter = 0;
-  move_bodies(0);
-  write_outputs(0, 0);
-  sample_gauges(0);
+  move_bodies(t);
+  if (!opt.restart) {
+    write_outputs(0, 0);
+    sample_gauges(0);
+  } else {
+    s.outputs = writer->frames();
+  }
   try {
     while (t < rs.time_max * (1 - 1e-12)) {
       if (opt.max_steps >= 0 && step >= opt.max_steps) break;
@@ -227,17 +289,18 @@ RunSummary Simulation::run(const RunOptions& opt) {
       sample_gauges(t);
       move_bodies(t);
       if (t >= next_out * (1 - 1e-12)) {
-        write_outputs(t, step);
         while (next_out <= t * (1 + 1e-12)) next_out += rs.time_out;
+        write_outputs(t, step);
       }
       const auto now = clock::now();
       if (std::chrono::duration<double>(now - last_progress).count() >= opt.progress_every_s) {
         last_progress = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
-        const double eta = t > 0 ? wall * (rs.time_max - t) / t : 0;
+        const double wall = std::chrono::duration<double>(now - start).count();  // since this start or restart
+        const double eta = t > t_begin ? wall * (rs.time_max - t) / (t - t_begin) : 0;
         char buf[200];
         std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s   step %ld   %.0f steps/s   %zu particles   dt %.2e s   ETA %s",
-                      t, rs.time_max, step, step / wall, backend_->size(), dt, format_duration(eta).c_str());
+                      t, rs.time_max, step, (step - step_begin) / wall, backend_->size(), dt,
+                      format_duration(eta).c_str());
         log.progress(buf, tty);
       }
     }
@@ -251,7 +314,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   }
   s.steps = step;
   s.time = t;
-  s.wall_s = std::chrono::duration<double>(clock::now() - start).count();
+  s.wall_s = wall_now();
   backend_->download(current_);
   s.particles_final = current_.size();
   s.fluid_final = current_.count(kFluid);
@@ -266,6 +329,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
     s.outputs = writer->frames();
     write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);
     write_run_json(opt.out_dir + "/run.json", *this, s);
+    // A failed run keeps the checkpoint of its last good output step (restarting at the failure would fail again).
+    if (s.status != "failed") save_checkpoint();
   }
   if (tty && !opt.quiet) std::fputs("\n", stderr);
   char buf[200];

@@ -23,6 +23,9 @@ struct RunOptions {
   // Called at every output time with the host particles (tests and in-process measurements).
   std::function<void(double time, long step, const Particles&)> on_output;
   bool output_without_files = false;  // call on_output at TimeOut intervals even when out_dir is empty
+  // Go on from out_dir/checkpoint.bin (output/checkpoint.hpp) instead of t = 0: the run's files keep what
+  // was written up to the checkpoint and grow from there.
+  bool restart = false;
 };
 
 struct RunSummary {
@@ -36,6 +39,8 @@ struct RunSummary {
   std::size_t particles_initial = 0, particles_final = 0, fluid_initial = 0, fluid_final = 0;
   std::size_t excluded_density = 0, excluded_position = 0;
   int outputs = 0;
+  int restarts = 0;            // how many times this run was restarted from a checkpoint
+  double restart_time = 0;     // the simulated time of the last restart
   DiagnosticsSummary diagnostics;  // worst invariants over the output steps (diagnostics.csv)
   double particle_steps_per_s() const { return wall_s > 0 ? double(particles_initial) * steps / wall_s : 0; }
 };

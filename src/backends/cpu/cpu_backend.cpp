@@ -95,12 +95,17 @@ class CpuBackend final : public Backend {
     press_.assign(size(), 0);
     inv_rho_.assign(size(), 0);
     if (forces_.shifting) shift_.assign(size(), ShiftAccum{});  // allocated only when shifting is on
-    if (forces_.cleaning) { psi_.assign(size(), 0); dpsi_.assign(size(), 0); }  // only with divergence cleaning
+    if (forces_.cleaning) {  // only with divergence cleaning: psi starts at 0, or where a checkpoint left it
+      psi_ = p.psi.size() == size() ? p.psi : std::vector<real>(size(), 0);
+      dpsi_.assign(size(), 0);
+    }
   }
   void download(Particles& p) const override {
     p.pos = pos_; p.vel = vel_; p.rho = rho_; p.type = type_; p.id = id_;
     if (has_bodies_) p.body = body_;
     else p.body.assign(size(), 0);
+    if (forces_.cleaning) p.psi = psi_;
+    else p.psi.clear();
     p.surface_type.clear();
     p.surface_normal.clear();
     if (advanced_ && setup_.run.save_free_surface) {

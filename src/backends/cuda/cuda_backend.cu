@@ -123,9 +123,10 @@ class CudaBackend final : public Backend {
     }
     ace_.resize(n_); drho_.resize(n_); press_.resize(n_); inv_rho_.resize(n_);
     if (forces_.shifting) shift_.resize(n_);  // allocated only when shifting is on
-    if (forces_.cleaning) {  // only with divergence cleaning: psi starts at 0
+    if (forces_.cleaning) {  // only with divergence cleaning: psi starts at 0, or where a checkpoint left it
       psi_.resize(n_); dpsi_.resize(n_);
-      check(cudaMemset(psi_.data(), 0, n_ * sizeof(real)), "psi reset");
+      if (p.psi.size() == n_) psi_.upload(p.psi);
+      else check(cudaMemset(psi_.data(), 0, n_ * sizeof(real)), "psi reset");
       check(cudaMemset(dpsi_.data(), 0, n_ * sizeof(real)), "dpsi reset");
     }
     predicted_ = false;
@@ -136,6 +137,8 @@ class CudaBackend final : public Backend {
     pos_.download(p.pos); vel_.download(p.vel); rho_.download(p.rho); type_.download(p.type); id_.download(p.id);
     if (has_bodies_) body_.download(p.body);
     else p.body.assign(n_, 0);
+    if (forces_.cleaning) psi_.download(p.psi);
+    else p.psi.clear();
     p.surface_type.clear();
     p.surface_normal.clear();
     if (advanced_ && setup_.run.save_free_surface) {
