@@ -5,7 +5,10 @@ and cost.
 usage: convergence.py CASE.xml --dp 0.03 0.015 [--hdp 2.0 1.5] --formulations std adv [--jobs N]
                       [--backend cpu|cuda] [--threads N] [--set key=value ...] [--shoal build/shoal] -o DIR
 Each run goes to DIR/<form>_dp<dp>_hdp<hdp>/ through `shoal run --set ...`; a run whose run.json says
-"finished" is not run again, so an interrupted batch resumes. A progress line counts runs done and the ETA.
+"finished" is not run again, and one that stopped half-way (interrupted, killed, cut by a time limit) goes on
+from its checkpoint (`shoal run --restart`), so an interrupted batch resumes without losing simulated time.
+SIGINT or SIGTERM to the batch stops its runs cleanly (each writes its checkpoint). A progress line counts runs
+done and the ETA.
 At the end DIR/results.csv and DIR/results.json hold one row per run: particles, steps, wall time,
 particle-steps/s, machine and backend, and the case's accuracy metrics (metrics()). Formulation presets
 live in tools/formulations.json.
@@ -17,6 +20,7 @@ import json
 import math
 import os
 import platform
+import signal
 import subprocess
 import sys
 import time
@@ -37,6 +41,11 @@ def load_presets(path=os.path.join(HERE, "formulations.json")):
 
 def run_name(form, dp, hdp):
     return f"{form}_dp{dp:g}" + (f"_hdp{hdp:g}" if hdp is not None else "")
+
+
+def resumable(run_dir):
+    """A run that has a checkpoint but did not finish: `shoal run --restart` goes on from it."""
+    return os.path.exists(os.path.join(run_dir, "checkpoint.bin")) and not finished(run_dir)
 
 
 def finished(run_dir):
@@ -239,16 +248,35 @@ def main(argv=None):
             cmd += ["--set", f"{k}={v}"]
         for s in args.set:
             cmd += ["--set", s]
+        if resumable(run_dir):
+            cmd.append("--restart")
         return cmd
 
     todo = [(c, os.path.join(args.out, run_name(*c))) for c in combos]
     pending = [(c, d) for c, d in todo if not finished(d)]
-    print(f"{len(todo)} runs, {len(todo) - len(pending)} already finished, {len(pending)} to run")
+    resuming = sum(resumable(d) for _, d in pending)
+    print(f"{len(todo)} runs, {len(todo) - len(pending)} already finished, {len(pending)} to run"
+          + (f" ({resuming} from their checkpoints)" if resuming else ""))
     start, done = time.time(), 0
+    running, stopping = set(), []
+
+    def stop(signum, _frame):  # pass the signal on: each run writes its checkpoint and exits 3
+        stopping.append(signum)
+        for p in list(running):
+            p.send_signal(signal.SIGTERM)
+
+    previous = {sig: signal.signal(sig, stop) for sig in (signal.SIGINT, signal.SIGTERM)}
 
     def one(item):
         (form, dp, hdp), run_dir = item
-        r = subprocess.run(command(form, dp, hdp, run_dir), capture_output=True, text=True)
+        if stopping:
+            return item, subprocess.CompletedProcess([], 3, "", "not started: the batch was stopped")
+        p = subprocess.Popen(command(form, dp, hdp, run_dir), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+        running.add(p)
+        out, err = p.communicate()
+        running.discard(p)
+        r = subprocess.CompletedProcess(p.args, p.returncode, out, err)
         if r.returncode == 0:
             info = so.run_info(run_dir)
             info["machine"] = host
@@ -262,11 +290,14 @@ def main(argv=None):
             done += 1
             el = time.time() - start
             eta = el / done * (len(pending) - done)
-            status = "ok" if r.returncode == 0 else f"FAILED (exit {r.returncode})"
+            status = ("ok" if r.returncode == 0 else "stopped (resumes from its checkpoint)" if r.returncode == 3
+                      else f"FAILED (exit {r.returncode})")
             print(f"[{done}/{len(pending)}] {os.path.basename(run_dir)}: {status}; elapsed {el:.0f} s, ETA {eta:.0f} s",
                   flush=True)
-            if r.returncode != 0:
+            if r.returncode not in (0, 3):
                 failed.append((run_dir, r.stderr.strip().splitlines()[-1:] or [""]))
+    for sig, handler in previous.items():
+        signal.signal(sig, handler)
     rows = [collect(d, args.case, *c) for c, d in todo if finished(d)]
     keys = []
     for r in rows:
@@ -280,7 +311,10 @@ def main(argv=None):
     print(f"results: {os.path.join(args.out, 'results.csv')} ({len(rows)} runs)")
     for d, msg in failed:
         print(f"failed: {d}: {msg[0]}")
-    return 1 if failed else 0
+    unfinished = [d for _, d in todo if not finished(d)]
+    if unfinished and not failed:
+        print(f"{len(unfinished)} runs not finished; the same command goes on with them")
+    return 1 if failed else 3 if unfinished else 0
 
 
 if __name__ == "__main__":

@@ -79,6 +79,15 @@ TEST(Cli, BadInputsExitTwoWithFileAndLine) {
   }
 }
 
+TEST(Cli, RestartWithoutACheckpointExitsTwo) {
+  const fs::path out = temp_path("norestart");
+  fs::remove_all(out);
+  const Result r = shoal("run " + write_case("restart.xml", kGood) + " -o " + out.string() + " --restart");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("checkpoint.bin"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no checkpoint to restart from"), std::string::npos) << r.err;
+}
+
 TEST(Cli, InterruptExitsThreeAndKeepsOutput) {
   const fs::path out = temp_path("interrupt");
   fs::remove_all(out);
@@ -102,6 +111,7 @@ TEST(Cli, InterruptExitsThreeAndKeepsOutput) {
   const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json;
   EXPECT_TRUE(fs::exists(out / "particles" / "step_0001.h5"));  // the state at the interruption
+  EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));               // and what --restart goes on from
 }
 
 }  // namespace

@@ -112,6 +112,28 @@ def test_two_point_batch_resumes_and_reports(tmp_path):
     assert os.path.exists(str(tmp_path / "img" / "accuracy_cost_0.png"))
 
 
+@pytest.mark.skipif(shoal_binary() is None, reason="no shoal binary (build first or set SHOAL_BINARY)")
+def test_a_run_killed_half_way_goes_on_from_its_checkpoint(tmp_path):
+    case = os.path.join(ROOT, "cases", "StillWater2D.xml")
+    out = tmp_path / "batch"
+    run_dir = out / "base_dp0.05"
+    # What a run killed at t = 0.025 s leaves: its files, a checkpoint, and a run.json that never said "finished".
+    subprocess.run([shoal_binary(), "run", case, "-o", str(run_dir), "--quiet", "--set", "dp=0.05", "--set",
+                    "TimeMax=0.025", "--set", "TimeOut=0.025", "--threads", "1"], check=True)
+    info = json.loads((run_dir / "run.json").read_text())
+    steps_before = info["timing"]["steps"]
+    info["status"] = "running"
+    (run_dir / "run.json").write_text(json.dumps(info))
+    assert convergence.resumable(str(run_dir))
+    args = [case, "--dp", "0.05", "--formulations", "base", "--set", "TimeMax=0.05", "--set", "TimeOut=0.025",
+            "--threads", "1", "--shoal", shoal_binary(), "-o", str(out)]
+    assert convergence.main(args) == 0
+    info = json.loads((run_dir / "run.json").read_text())
+    assert info["status"] == "finished" and info["timing"]["restarts"] == 1
+    assert info["timing"]["simulated_time_s"] >= 0.05 and info["timing"]["steps"] > steps_before
+    assert abs(info["timing"]["last_restart_time_s"] - 0.025) < 1e-3
+
+
 def test_taylor_green_metrics_vanish_on_the_initial_field(tmp_path):
     """The shipped Taylor-Green case (20 x 20 particles) after its first steps (t = 7.5e-3 s): the metrics
     compare the particles with the same analytical field the solver starts from, so both errors are the
