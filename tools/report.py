@@ -16,7 +16,8 @@ import sys
 
 import numpy as np
 
-METRICS = ["H_error", "front_error_rms", "hydrostatic_error", "ke_error", "velocity_l2_error", "energy_decay_error"]
+METRICS = ["H_error", "front_error_rms", "hydrostatic_error", "ke_error", "velocity_l2_error", "energy_decay_error",
+           "div_u_rms"]  # the last: what divergence cleaning is for, where a case has no reference to compare with
 
 
 def load(dirs):

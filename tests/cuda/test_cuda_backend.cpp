@@ -291,5 +291,39 @@ TEST(CudaBackend, PistonWaveGaugesMatchCpu) {
   fs::remove_all(base);
 }
 
+// Restart on the GPU (tests/regression/test_restart.cpp does it on the CPU): the checkpoint's arrays go back
+// in their saved order and the GPU cell list is a stable sort, so a Symplectic restart, with divergence
+// cleaning's psi uploaded from the checkpoint, must be the uninterrupted run bit for bit.
+TEST(CudaBackend, RestartGoesOnBitwise) {
+  SKIP_WITHOUT_GPU();
+  const fs::path base = fs::temp_directory_path() / ("shoal_cuda_restart_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  const std::vector<std::pair<std::string, std::string>> set = {
+      {"dp", "0.06"}, {"StepAlgorithm", "symplectic"}, {"DivCleanKp", "10"}, {"TimeOut", "0.1"}, {"backend", "cuda"}};
+  const auto run = [&](const std::string& dir, const char* time_max, bool restart) {
+    auto s = set;
+    s.push_back({"TimeMax", time_max});
+    Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml", s));
+    RunOptions opt;
+    opt.out_dir = (base / dir).string();
+    opt.quiet = true;
+    opt.restart = restart;
+    EXPECT_EQ(sim.run(opt).status, "finished");
+    return by_id(sim.particles());
+  };
+  const Particles whole = run("whole", "0.6", false);
+  run("parts", "0.3", false);
+  const Particles parts = run("parts", "0.6", true);
+  const Differences d = max_differences(whole, parts);
+  EXPECT_EQ(d.pos, 0.0);
+  EXPECT_EQ(d.vel, 0.0);
+  EXPECT_EQ(d.rho, 0.0);
+  for (const auto& entry : fs::directory_iterator(base / "whole" / "gauges")) {
+    const auto a = read_csv(entry.path()), b = read_csv(base / "parts" / "gauges" / entry.path().filename());
+    EXPECT_EQ(a, b) << entry.path().filename();
+  }
+  fs::remove_all(base);
+}
+
 }  // namespace
 }  // namespace shoal
