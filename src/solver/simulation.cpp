@@ -148,7 +148,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     log.line(buf);
   }
 
-  long last_written = -1;
+  long last_written = opt.restart ? resume.step : -1;  // a checkpoint is always beside a frame of its step
   const double resume_time = opt.restart ? resume.time : -1;
   GaugeRecorder gauges(spec_.gauges, c, files ? opt.out_dir : "", resume_time, resume.gauge_next);
   std::vector<double> gauge_sums;

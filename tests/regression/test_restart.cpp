@@ -191,6 +191,11 @@ TEST(Restart, RefusesAnotherPhysicsOrNoCheckpoint) {
   // Changing only how long it runs and where is allowed.
   EXPECT_EQ(run_case(kPiston, with(with(kSymplectic, "TimeMax", "0.1"), "threads", "1"), part, true).status,
             "finished");
+  // Restarting a finished run without more time to run adds nothing: no frame or row a second time.
+  const std::string xdmf = read_text(part / "particles.xdmf"), diag = read_text(part / "diagnostics.csv");
+  EXPECT_EQ(run_case(kPiston, with(kSymplectic, "TimeMax", "0.1"), part, true).status, "finished");
+  EXPECT_EQ(read_text(part / "particles.xdmf"), xdmf);
+  EXPECT_EQ(read_text(part / "diagnostics.csv"), diag);
   EXPECT_THROW(run_case(kPiston, with(kSymplectic, "TimeMax", "0.1"), fresh_dir("empty"), true), CaseError);
   std::ofstream(checkpoint_path(part.string()), std::ios::trunc) << "SHOALCKP";  // truncated
   EXPECT_THROW(run_case(kPiston, with(kSymplectic, "TimeMax", "0.2"), part, true), CaseError);
