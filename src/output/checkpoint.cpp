@@ -1,9 +1,11 @@
 #include "output/checkpoint.hpp"
 
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include "output/atomic_file.hpp"
@@ -16,8 +18,10 @@ namespace {
 constexpr char kMagic[8] = {'S', 'H', 'O', 'A', 'L', 'C', 'K', 'P'};
 constexpr std::uint32_t kVersion = 1;
 
+// Streams straight into the file (no copy of the particle arrays on the way).
 class Writer {
  public:
+  explicit Writer(std::ostream& out) : out_(out) {}
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable<T>::value, "plain data only");
@@ -33,10 +37,9 @@ class Writer {
     pod(std::uint64_t(v.size()));
     out_.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
   }
-  std::string str() const { return out_.str(); }
 
  private:
-  std::ostringstream out_;
+  std::ostream& out_;
 };
 
 class Reader {
@@ -114,8 +117,13 @@ bool restart_free_key(const std::string& key) {
 
 std::string checkpoint_path(const std::string& run_dir) { return run_dir + "/checkpoint.bin"; }
 
-void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  Writer w;
+void write_checkpoint(const std::string& path, const Checkpoint& c) { write_checkpoint(path, c, c.particles); }
+
+void write_checkpoint(const std::string& path, const Checkpoint& c, const Particles& particles) {
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  Writer w(out);
   for (char ch : kMagic) w.pod(ch);
   w.pod(kVersion);
   scalar_fields(w, c);
@@ -126,8 +134,10 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   for (const auto& e : c.excluded) excluded_fields(w, e);
   w.pod(std::uint64_t(c.params.size()));
   for (const auto& kv : c.params) { w.text(kv.first); w.text(kv.second); }
-  particle_fields(w, c.particles);
-  write_file_atomic(path, w.str());
+  particle_fields(w, particles);
+  out.close();
+  if (!out) throw std::runtime_error("error writing " + tmp + " (disk full?)");
+  commit_file(tmp, path);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

@@ -41,8 +41,10 @@ struct Checkpoint {
 bool restart_free_key(const std::string& key);
 
 std::string checkpoint_path(const std::string& run_dir);
-// Throws std::runtime_error naming the path when it cannot be written.
+// Throws std::runtime_error naming the path when it cannot be written. The second form writes `particles`
+// in place of c.particles (the solver's own arrays, not a copy of them); both write atomically.
 void write_checkpoint(const std::string& path, const Checkpoint& c);
+void write_checkpoint(const std::string& path, const Checkpoint& c, const Particles& particles);
 // Throws CaseError naming the path when the file is missing, truncated or not a Shoal checkpoint.
 Checkpoint read_checkpoint(const std::string& path);
 

@@ -205,8 +205,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     ck.frames = writer->frame_list();
     ck.excluded = excluded_;
     ck.params = physics_parameters(spec_.params);
-    ck.particles = current_;
-    write_checkpoint(ck_path, ck);
+    write_checkpoint(ck_path, ck, current_);
   };
   const auto write_outputs = [&](double t, long step) {
     if (!files && !opt.output_without_files) return;
