@@ -22,6 +22,7 @@
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
 #include "support/csv.hpp"
+#include "support/temp_dir.hpp"
 
 namespace shoal {
 namespace {
@@ -32,12 +33,7 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 const std::string kPiston = std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml";
 const std::string kTaylorGreen = std::string(SHOAL_SOURCE_DIR) + "/cases/TaylorGreen2D.xml";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("shoal_restart_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::fresh_dir;
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);

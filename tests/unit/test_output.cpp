@@ -12,6 +12,7 @@
 #include "shoal/physics/eos.hpp"
 #include "shoal/physics/free_surface.hpp"
 #include "solver/simulation.hpp"
+#include "support/temp_dir.hpp"
 #include "support/test_cases.hpp"
 
 namespace shoal {
@@ -19,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("shoal_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::fresh_dir;
 
 TEST(Output, Hdf5RoundTrip) {
   const fs::path dir = fresh_dir("h5");
