@@ -47,11 +47,14 @@ if(SHOAL_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SHOAL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SHOAL_GIT_COMMIT)
-  set(SHOAL_GIT_COMMIT "unknown")
-endif()
+# The commit stamped into run.json is read at every build, not at configure time (an incremental build after a
+# new commit would otherwise name the old one).
+set(SHOAL_GIT_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/git_commit.cpp)
+add_custom_target(shoal_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${SHOAL_GIT_COMMIT_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/tools/cmake/git_commit.cmake
+  BYPRODUCTS ${SHOAL_GIT_COMMIT_SOURCE}
+  COMMENT "git commit stamp")
 
 # Warnings are errors for our own code (host and device).
 set(SHOAL_WARNINGS $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Werror>
@@ -76,6 +79,7 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/measure/diagnostics.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/motion.cpp
   ${CMAKE_SOURCE_DIR}/src/app/commands.cpp
+  ${SHOAL_GIT_COMMIT_SOURCE}
 )
 if(SHOAL_CUDA)
   find_package(CUDAToolkit REQUIRED)
@@ -91,7 +95,8 @@ target_include_directories(shoal_core PUBLIC include src)
 target_link_libraries(shoal_core PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 OpenMP::OpenMP_CXX)
 target_include_directories(shoal_core PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(shoal_core PRIVATE ${HDF5_C_LIBRARIES})
-target_compile_definitions(shoal_core PRIVATE SHOAL_GIT_COMMIT="${SHOAL_GIT_COMMIT}" SHOAL_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(shoal_core PRIVATE SHOAL_VERSION="${PROJECT_VERSION}")
+add_dependencies(shoal_core shoal_git_commit)
 target_compile_options(shoal_core PRIVATE ${SHOAL_WARNINGS})
 if(SHOAL_NATIVE)
   target_compile_options(shoal_core PUBLIC -march=native)

@@ -206,7 +206,8 @@ def collect(run_dir, case_path, form, dp, hdp):
     row = {"run": os.path.basename(run_dir), "formulation": form, "dp": dp, "hdp": info["constants"]["hdp"],
            "particles": info["counts"]["particles_initial"], "steps": info["timing"]["steps"],
            "wall_s": info["timing"]["wall_s"], "particle_steps_per_s": info["timing"]["particle_steps_per_s"],
-           "backend": info["backend"], "machine": info.get("machine", ""), "status": info["status"]}
+           "backend": info["backend"], "machine": info.get("machine", ""), "commit": info.get("git_commit", ""),
+           "status": info["status"]}
     row.update(metrics(run_dir, case_path))
     return row
 

@@ -5,9 +5,6 @@
 #include "output/atomic_file.hpp"
 #include "output/json.hpp"
 
-#ifndef SHOAL_GIT_COMMIT
-#define SHOAL_GIT_COMMIT "unknown"
-#endif
 #ifndef SHOAL_VERSION
 #define SHOAL_VERSION "0.0.0"
 #endif
@@ -15,7 +12,6 @@
 namespace shoal {
 
 const char* shoal_version() { return SHOAL_VERSION; }
-const char* shoal_git_commit() { return SHOAL_GIT_COMMIT; }
 
 void write_run_json(const std::string& path, const Simulation& sim, const RunSummary& s) {
   const Constants& c = sim.setup().constants;

@@ -101,6 +101,10 @@ def test_two_point_batch_resumes_and_reports(tmp_path):
         runs = json.load(f)["runs"]
     assert len(runs) == 2 and all(math.isfinite(r["hydrostatic_error"]) for r in runs)
     assert all(r["status"] == "finished" and r["particles"] > 0 for r in runs)
+    # Each row names the commit its binary was built from (stamped at build time, not at configure time).
+    head = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=ROOT, capture_output=True, text=True)
+    if head.returncode == 0 and os.path.realpath(shoal_binary()).startswith(os.path.realpath(ROOT) + os.sep):
+        assert all(r["commit"].split("-")[0] == head.stdout.strip() for r in runs), (runs[0]["commit"], head.stdout)
     # A second call finds both finished and runs nothing.
     mtimes = [os.path.getmtime(os.path.join(out, r["run"], "run.json")) for r in runs]
     assert convergence.main(args) == 0
