@@ -1,11 +1,16 @@
 # Writes OUT (a C++ source defining shoal::shoal_git_commit()) with the commit the sources are at, run at every
 # build so that run.json never names a commit older than the binary. "-dirty" marks tracked files changed since
-# that commit; "unknown" a tree without git. The file is rewritten only when its text changes, so an unchanged
-# commit recompiles nothing.
+# that commit; "unknown" a tree without git (unless $SHOAL_GIT_COMMIT names it). The file is rewritten only when
+# its text changes, so an unchanged commit recompiles nothing.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
                 OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc ERROR_QUIET)
 if(NOT rc EQUAL 0 OR NOT commit)
-  set(commit "unknown")
+  # A copy of the tree without .git (a build machine it was shipped to) may name its commit in the environment.
+  if(DEFINED ENV{SHOAL_GIT_COMMIT} AND NOT "$ENV{SHOAL_GIT_COMMIT}" STREQUAL "")
+    set(commit "$ENV{SHOAL_GIT_COMMIT}")
+  else()
+    set(commit "unknown")
+  endif()
 else()
   execute_process(COMMAND git diff --quiet HEAD -- WORKING_DIRECTORY ${SRC} RESULT_VARIABLE dirty ERROR_QUIET)
   if(NOT dirty EQUAL 0)
