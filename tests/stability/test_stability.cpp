@@ -287,6 +287,8 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       EXPECT_LE(ke_late, ke_bound) << "spurious currents above 1 % of sqrt(g d): " << ke_late << " J at t = "
                                    << t_late << " s";
     } else {
+      std::printf("still-water kinetic energy %.3g J at t = %.2f s against %.3g J after settling (limit 1.1x)\n",
+                  ke_late, t_late, ke_settled);
       EXPECT_LE(ke_late, 1.1 * ke_settled) << "kinetic energy grows in still water: " << ke_late << " J at t = "
                                            << t_late << " s against " << ke_settled << " J after settling";
     }
