@@ -270,6 +270,8 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       // the same rule: 1.2e-3 -> 7.8e-3 J): the seam between the two pressure forms along the walls drives a
       // slow circulation (1.3 cm/s down the side walls). With the default (difference) the same run settles at
       // 2.4e-4 J and decays (x0.75 by t = 8 s); the advanced_ale2_ncp row runs with it, energy check asserted.
+      // Over the slow matrix's 60 s this row exceeds even the bound (0.188 J at t = 59 s, CPU, 2026-12-18):
+      // a failing row, kept as the finding it is (docs/stability.md).
       known = "issue 5: the NC pressure's wall rule drives a circulation along the walls";
     } else if (t_end > 30 && form.name.rfind("advanced", 0) != 0) {
       // Without advanced shifting the 60 s run gains energy from t ~ 9 s on: the symmetric pressure sum's
