@@ -12,10 +12,11 @@
 //  - mass exactly conserved: N_fluid m_fluid at the end equals the start minus the excluded particles;
 //  - still water: the kinetic energy does not grow after settling: its largest value over the last quarter
 //    of the run stays within 1.1 x its largest value over t in [1, 2] s (the scheme must not feed energy into
-//    water at rest; the 10 % absorbs the +-6 % output-to-output fluctuation of the settled state). The CI matrix runs 8 s; the slow matrix runs 60 s.
-//    Rows where the growth is a known defect of the formulation (without advanced shifting over 60 s; divergence
-//    cleaning; the NC pressure's symmetric wall rule: see check_stable) print it as KNOWN DEFECT and are held
-//    to a spurious-current bound instead (RMS speed <= 1 % of sqrt(g d)).
+//    water at rest; the 10 % absorbs the +-6 % output-to-output fluctuation of the settled state). The CI
+//    matrix runs 8 s; the slow matrix runs 60 s. Rows where the growth is a known defect of the formulation
+//    (without advanced shifting over 60 s; divergence cleaning; the NC pressure's symmetric wall rule: see
+//    check_stable) print it as KNOWN DEFECT and are held to a spurious-current bound instead (RMS speed
+//    <= 1 % of sqrt(g d)).
 // Formulations: standard (no shifting), Skillen shifting, advanced shifting, standard + divergence cleaning
 // (DivCleanKp = 10), advanced shifting + ALE terms (the seed's form, ShiftAdvALE=1, and the paired form, 2), and
 // each + non-conservative pressure (docs/stability.md). The splash bound of advanced shifting on the plunge
@@ -258,7 +259,7 @@ void check_stable(const HardCase& hc, const Formulation& form) {
     // in the last quarter: 0.0134 J (standard, 60 s, CPU) against this bound of 0.12 J; an instability (the
     // lattice breaking up into a splash, NaNs) passes it by orders of magnitude.
     const double depth = sim.setup().constants.hswl;
-    const double ke_bound = 0.5 * d.mass_first * 1e-4 * 9.81 * depth;
+    const double ke_bound = 0.5 * d.mass_first * 1e-4 * norm(sim.setup().constants.gravity) * depth;
     const char* known = nullptr;
     if (form.name == "divclean") {
       // Cleaning settles the water 2.5x quieter (6e-5 J against 1.5e-4 J at t = 2.25 s), so the growth below
@@ -279,7 +280,7 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       // the density diffusion pulls towards, so the two have no common rest state, the particles keep moving
       // and, unshifted, the square lattice reorganises (docs/stability.md, "What the suite found"; DualSPHysics'
       // standard formulation, the same terms, shares it). Advanced shifting keeps the lattice and passes the
-      // 1.1x check over 60 s; the CI matrix's 8 s run is inside the quiet period and asserts 1.1x for all.
+      // 1.1x check over 60 s; the CI matrix's 8 s run is inside the quiet period and asserts 1.1x for these.
       known = "issue 10: still water without advanced shifting has no rest state over 60 s";
     }
     if (known) {
