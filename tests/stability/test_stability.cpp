@@ -13,10 +13,10 @@
 //  - still water: the kinetic energy does not grow after settling: its largest value over the last quarter
 //    of the run stays within 1.1 x its largest value over t in [1, 2] s (the scheme must not feed energy into
 //    water at rest; the 10 % absorbs the +-6 % output-to-output fluctuation of the settled state). The CI
-//    matrix runs 8 s; the slow matrix runs 60 s. Rows where the growth is a known defect of the formulation
-//    (without advanced shifting over 60 s; divergence cleaning; the NC pressure's symmetric wall rule: see
-//    check_stable) print it as KNOWN DEFECT and are held to a spurious-current bound instead (RMS speed
-//    <= 1 % of sqrt(g d)).
+//    matrix runs 8 s; the slow matrix runs 60 s, where the rows without advanced shifting FAIL it (an open
+//    defect, docs/stability.md, issue 10). Two rows whose growth starts inside 8 s (divergence cleaning; the
+//    NC pressure's symmetric wall rule: see check_stable) print it as KNOWN DEFECT and are held to a
+//    spurious-current bound instead (RMS speed <= 1 % of sqrt(g d)).
 // Formulations: standard (no shifting), Skillen shifting, advanced shifting, standard + divergence cleaning
 // (DivCleanKp = 10), advanced shifting + ALE terms (the seed's form, ShiftAdvALE=1, and the paired form, 2), and
 // each + non-conservative pressure (docs/stability.md). The splash bound of advanced shifting on the plunge
@@ -156,8 +156,8 @@ std::string head(const std::string& name, int dim, const std::string& params,
 // (DensityDT=fourtakasfull) instead of to the inner fluid only (fourtakas, DualSPHysics' DDT2: a particle with a
 // wall in its support gets none). The seam DDT2 leaves 2h from the walls drives the slow circulation that,
 // without shifting, disorders the lattice from t ~ 9 s and lets the energy grow ~100x (docs/stability.md).
-// Without the seam the growth comes later and 10x smaller, but comes: the standard formulation grows here too
-// (1.3e-3 J at t = 54 s against 1.1e-4 J after settling, CPU, 2026-12-16) — part of the same known defect.
+// Without the seam the growth comes later and 10x smaller, but comes: the standard formulation FAILS here too
+// (1.3e-3 J at t = 54 s against 1.1e-4 J after settling, CPU, 2026-12-16) — part of the same open defect.
 [[maybe_unused]] HardCase still_water_long_ddt_all_fluid(double seconds) {
   return still_water_long(seconds, "StillWaterLongDdtAllFluid", "fourtakasfull");
 }
@@ -255,9 +255,9 @@ void check_stable(const HardCase& hc, const Formulation& form) {
     ASSERT_GT(ke_settled, 0) << "no output in [1, 2] s";
     // Spurious-current bound for the rows where the energy growth is a known defect of the formulation (below):
     // an RMS speed of 1 % of the shallow-water wave speed sqrt(g d) (2.2 cm/s for d = 0.5 m), i.e. a kinetic
-    // energy of 0.5 M (0.01 sqrt(g d))^2 with M the fluid mass and d the still-water depth (hswl). Measured worst
-    // in the last quarter: 0.0134 J (standard, 60 s, CPU) against this bound of 0.12 J; an instability (the
-    // lattice breaking up into a splash, NaNs) passes it by orders of magnitude.
+    // energy of 0.5 M (0.01 sqrt(g d))^2 with M the fluid mass and d the still-water depth (hswl): 0.123 J here.
+    // Measured in the last quarter (CPU, 2026-12-18): divclean 2.1e-4 J (8 s) and 0.0136 J (60 s); the seed's-form
+    // NC row 7.5e-3 J (8 s) and 0.188 J (60 s, fails). An instability (a splash, NaNs) passes it by far.
     const double depth = sim.setup().constants.hswl;
     const double ke_bound = 0.5 * d.mass_first * 1e-4 * norm(sim.setup().constants.gravity) * depth;
     const char* known = nullptr;
@@ -274,15 +274,11 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       // Over the slow matrix's 60 s this row exceeds even the bound (0.188 J at t = 59 s, CPU, 2026-12-18):
       // a failing row, kept as the finding it is (docs/stability.md).
       known = "issue 5: the NC pressure's wall rule drives a circulation along the walls";
-    } else if (t_end > 30 && form.name.rfind("advanced", 0) != 0) {
-      // Without advanced shifting the 60 s run gains energy from t ~ 9 s on: the symmetric pressure sum's
-      // equilibrium under the cut supports at the surface and the floor is not the hydrostatic density field
-      // the density diffusion pulls towards, so the two have no common rest state, the particles keep moving
-      // and, unshifted, the square lattice reorganises (docs/stability.md, "What the suite found"; DualSPHysics'
-      // standard formulation, the same terms, shares it). Advanced shifting keeps the lattice and passes the
-      // 1.1x check over 60 s; the CI matrix's 8 s run is inside the quiet period and asserts 1.1x for these.
-      known = "issue 10: still water without advanced shifting has no rest state over 60 s";
     }
+    // Without advanced shifting the slow matrix's 60 s run gains energy from t ~ 9 s on and FAILS the 1.1x check
+    // below (standard 0.0134 J at 60 s against 1.55e-4 J settled, Skillen 4.19e-3 J, CPU, 2026-12-18): the
+    // symmetric pressure sum's equilibrium under the cut supports is not the hydrostatic field the density
+    // diffusion pulls towards (docs/stability.md, an open defect of issue 10). The check stays as the issue asks.
     if (known) {
       std::printf("KNOWN DEFECT (%s): still-water kinetic energy %.3g J at t = %.2f s against %.3g J after settling; "
                   "asserted only against the spurious-current bound %.3g J\n",
