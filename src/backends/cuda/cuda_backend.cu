@@ -3,6 +3,7 @@
 // the solver downloads (output steps; gauges bring back only their sums) and for the few scalars each step needs (time-step
 // maxima, the invalid-particle scan).
 #include <algorithm>
+#include <cub/device/device_radix_sort.cuh>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -282,14 +283,33 @@ class CudaBackend final : public Backend {
       if (most <= probe_capacity_) break;
       probe_capacity_ = std::size_t(most) + most / 2 + 64;
     }
+    sort_probe_lists(counts);
     probe_sums_.resize(std::size_t(probe_samples_) * kProbeSums);
     if (probe_samples_)
       cuda::probe_sum_kernel<<<blocks_for(probe_samples_, 64), 64>>>(probes_.data(), count, probe_first_.data(), c,
-                                                                  probe_counts_.data(), probe_lists_.data(),
+                                                                  probe_counts_.data(), probe_sorted_.data(),
                                                                   unsigned(probe_capacity_), pos_.data(), vel_.data(),
                                                                   rho_.data(), probe_sums_.data());
     check(cudaGetLastError(), "gauge sums");
     probe_sums_.download(sums);
+  }
+
+  // The selection fills each probe's list in whatever order the threads reach their atomics; sorted by particle
+  // index, the sums run in the CPU backend's order and come out the same, bit for bit, every time (restarts too).
+  void sort_probe_lists(const std::vector<unsigned>& counts) {
+    probe_sorted_.resize(probe_lists_.size());
+    int end_bit = 1;
+    while (end_bit < 32 && (std::uint64_t(1) << end_bit) <= n_) ++end_bit;
+    for (std::size_t p = 0; p < counts.size(); ++p) {
+      const int m = int(counts[p]);
+      if (m == 0) continue;
+      const std::uint32_t* in = probe_lists_.data() + p * probe_capacity_;
+      std::uint32_t* out = probe_sorted_.data() + p * probe_capacity_;
+      std::size_t bytes = 0;
+      check(cub::DeviceRadixSort::SortKeys(nullptr, bytes, in, out, m, 0, end_bit), "gauge list sort size");
+      probe_sort_temp_.resize(bytes);
+      check(cub::DeviceRadixSort::SortKeys(probe_sort_temp_.data(), bytes, in, out, m, 0, end_bit), "gauge list sort");
+    }
   }
 
   // The gauges are the run's: their probes and first samples go to the device when they change (once).
@@ -460,7 +480,8 @@ class CudaBackend final : public Backend {
   DeviceArray<DampingZone> zones_;
   // Gauges: the probes, their first samples, the per-probe particle lists and counts, the sums that come back.
   DeviceArray<GaugeProbe> probes_;
-  DeviceArray<std::uint32_t> probe_first_, probe_lists_;
+  DeviceArray<std::uint32_t> probe_first_, probe_lists_, probe_sorted_;
+  DeviceArray<unsigned char> probe_sort_temp_;
   DeviceArray<unsigned> probe_counts_;
   DeviceArray<double> probe_sums_;
   std::vector<GaugeProbe> probe_host_;      // what probes_ holds
