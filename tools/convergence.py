@@ -3,12 +3,14 @@
 and cost.
 
 usage: convergence.py CASE.xml --dp 0.03 0.015 [--hdp 2.0 1.5] --formulations std adv [--jobs N]
-                      [--backend cpu|cuda] [--threads N] [--set key=value ...] [--shoal build/shoal] -o DIR
+                      [--backend cpu|cuda] [--threads N] [--set key=value ...] [--shoal build/shoal]
+                      [--progress-every S] -o DIR
 Each run goes to DIR/<form>_dp<dp>_hdp<hdp>/ through `shoal run --set ...`; a run whose run.json says
 "finished" is not run again, and one that stopped half-way (interrupted, killed, cut by a time limit) goes on
 from its checkpoint (`shoal run --restart`), so an interrupted batch resumes without losing simulated time.
 SIGINT or SIGTERM to the batch stops its runs cleanly (each writes its checkpoint). A progress line counts runs
-done and the ETA.
+done and the ETA, and every --progress-every seconds (60) each running run's own progress line is printed
+(simulated time, steps/s, its ETA: shoal keeps it in RUN/progress.txt).
 At the end DIR/results.csv and DIR/results.json hold one row per run: particles, steps, wall time,
 particle-steps/s, machine and backend, and the case's accuracy metrics (metrics()). Formulation presets
 live in tools/formulations.json.
@@ -23,6 +25,7 @@ import platform
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -53,6 +56,19 @@ def finished(run_dir):
         return so.run_info(run_dir).get("status") == "finished"
     except (OSError, ValueError):
         return False
+
+
+def progress_lines(run_dirs):
+    """The latest progress line of each running run (shoal keeps it in RUN/progress.txt, also when quiet)."""
+    lines = []
+    for d in sorted(run_dirs):
+        try:
+            with open(os.path.join(d, "progress.txt")) as f:
+                line = f.readline().strip()
+        except OSError:
+            line = ""
+        lines.append(f"  {os.path.basename(d)}: {line or 'starting'}")
+    return lines
 
 
 def machine():
@@ -225,6 +241,8 @@ def main(argv=None):
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     ap.add_argument("--shoal", default=os.path.join(HERE, "..", "build", "shoal"))
+    ap.add_argument("--progress-every", type=float, default=60, metavar="S",
+                    help="print each running run's latest progress line every S seconds (0: only when runs end)")
     ap.add_argument("-o", "--out", required=True)
     args = ap.parse_args(argv)
 
@@ -259,7 +277,16 @@ def main(argv=None):
     print(f"{len(todo)} runs, {len(todo) - len(pending)} already finished, {len(pending)} to run"
           + (f" ({resuming} from their checkpoints)" if resuming else ""))
     start, done = time.time(), 0
-    running, stopping = set(), []
+    running, stopping = {}, []  # running: process -> its run directory
+    ended = threading.Event()
+
+    def monitor():
+        while not ended.wait(args.progress_every):
+            for line in progress_lines(list(running.values())):
+                print(line, flush=True)
+
+    if args.progress_every > 0:
+        threading.Thread(target=monitor, daemon=True).start()
 
     def stop(signum, _frame):  # pass the signal on: each run writes its checkpoint and exits 3
         stopping.append(signum)
@@ -274,9 +301,9 @@ def main(argv=None):
             return item, subprocess.CompletedProcess([], 3, "", "not started: the batch was stopped")
         p = subprocess.Popen(command(form, dp, hdp, run_dir), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True)
-        running.add(p)
+        running[p] = run_dir
         out, err = p.communicate()
-        running.discard(p)
+        running.pop(p, None)
         r = subprocess.CompletedProcess(p.args, p.returncode, out, err)
         if r.returncode == 0:
             info = so.run_info(run_dir)
@@ -297,6 +324,7 @@ def main(argv=None):
                   flush=True)
             if r.returncode not in (0, 3):
                 failed.append((run_dir, r.stderr.strip().splitlines()[-1:] or [""]))
+    ended.set()
     for sig, handler in previous.items():
         signal.signal(sig, handler)
     rows = [collect(d, args.case, *c) for c, d in todo if finished(d)]

@@ -107,7 +107,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   Log log;
   if (files) {
     writer = std::make_unique<ParticleWriter>(opt.out_dir);
-    log = Log(opt.out_dir + "/log.txt", opt.quiet);
+    log = Log(opt.out_dir + "/log.txt", opt.quiet, opt.out_dir + "/progress.txt");
   } else {
     log = Log("", true);
   }
@@ -336,6 +336,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   std::snprintf(buf, sizeof buf, "%s: %ld steps, t = %.4f s, %.1f s wall, %.3g particle-steps/s, %zu excluded",
                 s.status.c_str(), step, t, s.wall_s, s.particle_steps_per_s(), excluded_.size());
   log.line(buf);
+  log.keep_progress(buf);
   return s;
 }
 

@@ -81,6 +81,13 @@ TEST(Output, XdmfIndexesEveryStep) {
   EXPECT_TRUE(fs::exists(dir / "run.json"));
   EXPECT_TRUE(fs::exists(dir / "log.txt"));
   EXPECT_TRUE(fs::exists(dir / "excluded.csv"));
+  {  // the progress file holds one line, the run's last (batches read it to show where each run is)
+    std::ifstream pf(dir / "progress.txt");
+    std::string first, more;
+    ASSERT_TRUE(std::getline(pf, first));
+    EXPECT_EQ(first.rfind("finished: ", 0), 0u) << first;
+    EXPECT_FALSE(std::getline(pf, more)) << more;
+  }
   for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
   std::ifstream js(dir / "run.json");
   const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());

@@ -101,6 +101,10 @@ def test_two_point_batch_resumes_and_reports(tmp_path):
         runs = json.load(f)["runs"]
     assert len(runs) == 2 and all(math.isfinite(r["hydrostatic_error"]) for r in runs)
     assert all(r["status"] == "finished" and r["particles"] > 0 for r in runs)
+    # Quiet runs still keep their progress line (the batch prints it while they run); a finished one, its last.
+    for r in runs:
+        with open(os.path.join(out, r["run"], "progress.txt")) as f:
+            assert f.read().startswith("finished: ")
     # Each row names the commit its binary was built from (stamped at build time, not at configure time).
     head = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=ROOT, capture_output=True, text=True)
     if head.returncode == 0 and os.path.realpath(shoal_binary()).startswith(os.path.realpath(ROOT) + os.sep):
@@ -154,3 +158,13 @@ def test_taylor_green_metrics_vanish_on_the_initial_field(tmp_path):
         assert abs(r["energy_decay_error"]) < 1e-2, r
         assert r["velocity_l2_error"] < 1e-2, r
         assert r["div_u_rms"] >= 0 and r["acoustic_pressure_rms"] > 0
+
+
+def test_progress_lines_name_each_running_run(tmp_path):
+    a, b = tmp_path / "adv_dp0.015", tmp_path / "std_dp0.015"
+    a.mkdir()
+    b.mkdir()
+    (a / "progress.txt").write_text("t = 1.0000 / 14.0000 s   step 8500   9 steps/s   49394 particles   ETA 3h 1m\n")
+    lines = convergence.progress_lines([str(b), str(a)])
+    assert lines == ["  adv_dp0.015: t = 1.0000 / 14.0000 s   step 8500   9 steps/s   49394 particles   ETA 3h 1m",
+                     "  std_dp0.015: starting"]
