@@ -6,7 +6,9 @@ Writes a markdown page with, per batch: the runs (particles, wall time, particle
 errors), the fitted convergence order of the error against dp per formulation (least squares on log|e|
 against log dp), the cost of each refinement and of each formulation ("halving the error costs N x the
 time"), and PNG plots next to the page: error against dp and error against wall time, with the Pareto
-front (runs no other run beats in both error and time).
+front (runs no other run beats in both error and time). A batch that varies h/dp (--hdp with several values)
+gets the effect of h/dp at equal dp as its own table; its series are then (formulation, h/dp), so that a
+refinement or a formulation's cost is always taken at equal h/dp, and with a single dp the plot's x axis is h/dp.
 """
 import argparse
 import json
@@ -58,6 +60,35 @@ def pareto(runs, metric):
     return set(front)
 
 
+def series_names(runs):
+    """Each run's series: its formulation, with ", h/dp X" where the batch runs that formulation at several h/dp."""
+    hdps = {}
+    for r in runs:
+        hdps.setdefault(r["formulation"], set()).add(r.get("hdp"))
+    return {r["run"]: r["formulation"] + (f", h/dp {r['hdp']:g}" if len(hdps[r["formulation"]]) > 1 else "")
+            for r in runs}
+
+
+def hdp_effect(runs, metric):
+    """Rows (formulation, dp, hdp, error, wall, time factor, |error| factor) for every formulation and dp run at
+    several h/dp, largest h/dp first; the factors are against that first row (None for it)."""
+    groups = {}
+    for r in runs:
+        if metric in r and r.get("hdp") is not None:
+            groups.setdefault((r["formulation"], r["dp"]), []).append(r)
+    rows = []
+    for (f, dp), rs in sorted(groups.items(), key=lambda kv: (kv[0][0], -kv[0][1])):
+        if len({r["hdp"] for r in rs}) < 2:
+            continue
+        rs = sorted(rs, key=lambda r: -r["hdp"])
+        first = rs[0]
+        for r in rs:
+            same = r is first
+            ef = None if same or not r[metric] else abs(first[metric]) / abs(r[metric])
+            rows.append((f, dp, r["hdp"], r[metric], r["wall_s"], None if same else r["wall_s"] / first["wall_s"], ef))
+    return rows
+
+
 def halving_cost(e1, w1, e2, w2):
     """Time factor for halving the error, extrapolated from two runs: (w2/w1)^(log 2 / log(e1/e2))."""
     if e1 is None or e2 is None or abs(e2) <= 0 or abs(e1) <= abs(e2) or w1 <= 0:
@@ -75,7 +106,7 @@ def section(b, metric, img_dir, page_dir, index):
     extra = [m for m in METRICS + ["phase_error_deg", "height_decay", "front_error_max"] if any(m in r for r in runs)]
     lines.append("| " + " | ".join(cols + extra + ["Pareto"]) + " |")
     lines.append("|" + "---|" * (len(cols) + len(extra) + 1))
-    for r in sorted(runs, key=lambda r: (r["formulation"], -r["dp"])):
+    for r in sorted(runs, key=lambda r: (r["formulation"], -r["dp"], -(r.get("hdp") or 0))):
         vals = []
         for c in cols + extra:
             v = r.get(c, "")
@@ -85,11 +116,23 @@ def section(b, metric, img_dir, page_dir, index):
         lines.append("| " + " | ".join(vals) + " | " + ("yes" if r["run"] in front else "") + " |")
     lines.append("")
     if metric:
-        forms = sorted({r["formulation"] for r in runs})
-        lines += ["| formulation | fitted order in dp | refinement | time factor | abs. error factor | halving the error costs |",
-                  "|---|---|---|---|---|---|"]
-        for f in forms:
-            rs = sorted([r for r in runs if r["formulation"] == f and metric in r], key=lambda r: -r["dp"])
+        names = series_names(runs)
+        effect = hdp_effect(runs, metric)
+        if effect:
+            lines += ["Effect of h/dp at the same dp (factors against the largest h/dp of the row's formulation and dp):",
+                      "", f"| formulation | dp | h/dp | {metric} | wall_s | time factor | abs. error factor |",
+                      "|---|---|---|---|---|---|---|"]
+            for f, dp, hdp, e, w, tf, ef in effect:
+                lines.append(f"| {f} | {dp:g} | {hdp:g} | {e:.4g} | {w:.4g} | {'-' if tf is None else f'{tf:.2f}×'} | "
+                             f"{'-' if ef is None else f'{ef:.2f}×'} |")
+            lines.append("")
+        forms = sorted(set(names.values()))
+        refined = [f for f in forms if len({r["dp"] for r in runs if names[r["run"]] == f and metric in r}) > 1]
+        if refined:  # an h/dp study at one dp has no refinement to show
+            lines += ["| formulation | fitted order in dp | refinement | time factor | abs. error factor | "
+                      "halving the error costs |", "|---|---|---|---|---|---|"]
+        for f in (forms if refined else []):
+            rs = sorted([r for r in runs if names[r["run"]] == f and metric in r], key=lambda r: -r["dp"])
             order = fit_order([r["dp"] for r in rs], [r[metric] for r in rs])
             o = f"{order:.2f}" if order is not None else "-"
             if len(rs) < 2:
@@ -101,17 +144,21 @@ def section(b, metric, img_dir, page_dir, index):
                 verdict = "no gain" if not hc else ("too little gain to extrapolate" if ef < 1.2 else "%.1f× the time" % hc)
                 lines.append(f"| {f} | {o} | dp {a['dp']:g} → {c['dp']:g} | {c['wall_s'] / a['wall_s']:.2f}× | "
                              f"{ef:.2f}× | {verdict} |")
-        lines.append("")
-        ref = next((f for f in ("base", "std") if f in forms), forms[0])
-        base = {r["dp"]: r for r in runs if r["formulation"] == ref}
-        others = [r for r in runs if r["formulation"] != ref and r["dp"] in base]
+        if refined:
+            lines.append("")
+        plain = sorted({r["formulation"] for r in runs})
+        ref = next((f for f in ("base", "std") if f in plain), plain[0])
+        base = {(r["dp"], r.get("hdp")): r for r in runs if r["formulation"] == ref}
+        others = [r for r in runs if r["formulation"] != ref and (r["dp"], r.get("hdp")) in base]
         if others:
-            lines += [f"Cost of each formulation against `{ref}` at the same dp:", "",
-                      "| formulation | dp | time ratio | abs. error ratio |", "|---|---|---|---|"]
-            for r in sorted(others, key=lambda r: (r["formulation"], -r["dp"])):
-                b0 = base[r["dp"]]
+            lines += [f"Cost of each formulation against `{ref}` at the same dp and h/dp:", "",
+                      "| formulation | dp | h/dp | time ratio | abs. error ratio |", "|---|---|---|---|---|"]
+            for r in sorted(others, key=lambda r: (r["formulation"], -r["dp"], -(r.get("hdp") or 0))):
+                b0 = base[(r["dp"], r.get("hdp"))]
                 er = abs(r[metric]) / abs(b0[metric]) if metric in r and metric in b0 and b0[metric] else float("nan")
-                lines.append(f"| {r['formulation']} | {r['dp']:g} | {r['wall_s'] / b0['wall_s']:.2f} | {er:.2f} |")
+                hdp = r.get("hdp")
+                lines.append(f"| {r['formulation']} | {r['dp']:g} | {'' if hdp is None else f'{hdp:g}'} | "
+                             f"{r['wall_s'] / b0['wall_s']:.2f} | {er:.2f} |")
             lines.append("")
         png = plot(runs, metric, front, img_dir, index)
         if png:
@@ -128,16 +175,20 @@ def plot(runs, metric, front, img_dir, index):
         return None
     os.makedirs(img_dir, exist_ok=True)
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
-    for f in sorted({r["formulation"] for r in runs}):
-        rs = sorted([r for r in runs if r["formulation"] == f and metric in r], key=lambda r: r["dp"])
+    # With one dp and several h/dp the left panel shows the error against h/dp, a series per formulation.
+    by_hdp = len({r["dp"] for r in runs}) == 1 and len({r.get("hdp") for r in runs}) > 1
+    names = {r["run"]: r["formulation"] for r in runs} if by_hdp else series_names(runs)
+    x = "hdp" if by_hdp else "dp"
+    for f in sorted(set(names.values())):
+        rs = sorted([r for r in runs if names[r["run"]] == f and metric in r], key=lambda r: r[x])
         if not rs:
             continue
-        a1.loglog([r["dp"] for r in rs], [abs(r[metric]) for r in rs], "o-", label=f)
+        (a1.semilogy if by_hdp else a1.loglog)([r[x] for r in rs], [abs(r[metric]) for r in rs], "o-", label=f)
         a2.loglog([r["wall_s"] for r in rs], [abs(r[metric]) for r in rs], "o-", label=f)
     fr = sorted([r for r in runs if r["run"] in front], key=lambda r: r["wall_s"])
     if fr:
         a2.loglog([r["wall_s"] for r in fr], [abs(r[metric]) for r in fr], "k--", lw=1, label="Pareto front")
-    a1.set_xlabel("dp (m)")
+    a1.set_xlabel("h/dp" if by_hdp else "dp (m)")
     a2.set_xlabel("wall time (s)")
     for a in (a1, a2):
         a.set_ylabel(f"|{metric}|")

@@ -36,6 +36,39 @@ def test_halving_cost_and_pareto():
     assert report.pareto(runs, "H_error") == {"a", "b"}
 
 
+def study2_batch(tmp_path):
+    """A synthetic h/dp study at one dp (the seed's study 2): two formulations, hand-picked errors and times."""
+    def run(f, hdp, err, wall):
+        return {"run": f"{f}_dp0.015_hdp{hdp:g}", "formulation": f, "dp": 0.015, "hdp": hdp, "particles": 49394,
+                "steps": 1000, "wall_s": wall, "particle_steps_per_s": 1.0, "backend": "cpu (test)", "H_error": err}
+    runs = [run("ncp", 2.0, -0.04, 400.0), run("ncp", 1.5, -0.02, 300.0), run("ncp", 1.3, -0.03, 250.0),
+            run("ale", 2.0, -0.05, 320.0), run("ale", 1.3, -0.12, 200.0)]
+    d = tmp_path / "study2"
+    d.mkdir()
+    (d / "results.json").write_text(json.dumps({"case": "cases/PistonWaves.xml", "machine": "test", "runs": runs}))
+    return str(d), runs
+
+
+def test_an_hdp_study_is_reported_at_equal_dp_and_never_as_a_refinement(tmp_path):
+    d, runs = study2_batch(tmp_path)
+    names = report.series_names(runs)
+    assert names["ncp_dp0.015_hdp1.5"] == "ncp, h/dp 1.5" and names["ale_dp0.015_hdp2"] == "ale, h/dp 2"
+    rows = report.hdp_effect(runs, "H_error")
+    # largest h/dp first; factors against it: ncp 1.3 takes 250/400 of the time for 0.04/0.03 of the error
+    assert [(r[0], r[2]) for r in rows] == [("ale", 2.0), ("ale", 1.3), ("ncp", 2.0), ("ncp", 1.5), ("ncp", 1.3)]
+    assert rows[0][5] is None and rows[0][6] is None
+    assert rows[4][5] == pytest.approx(250 / 400) and rows[4][6] == pytest.approx(0.04 / 0.03)
+    assert rows[1][5] == pytest.approx(200 / 320) and rows[1][6] == pytest.approx(0.05 / 0.12)
+    page = str(tmp_path / "page.md")
+    assert report.main([d, "-o", page]) == 0
+    text = open(page).read()
+    assert "Effect of h/dp at the same dp" in text
+    assert "fitted order in dp" not in text and "dp 0.015 → 0.015" not in text  # equal dp is no refinement
+    # formulations compared at equal dp and h/dp: ncp against ale (the first name) at h/dp 2 and 1.3 only
+    assert "| ncp | 0.015 | 2 | 1.25 | 0.80 |" in text and "| ncp | 0.015 | 1.3 | 1.25 | 0.25 |" in text
+    assert "| ncp | 0.015 | 1.5 | " not in text.split("at the same dp and h/dp")[1]
+
+
 def write_run(d, case, gauges, dp=0.03, wall=100.0):
     os.makedirs(os.path.join(d, "gauges"), exist_ok=True)
     info = {"status": "finished", "case": case, "backend": "cpu (test)",
