@@ -8,6 +8,16 @@
 #define SHOAL_HD
 #endif
 
+// SHOAL_PAIR marks a term's per-pair function, called once per neighbour in the innermost loop: always inlined
+// (GCC otherwise keeps the larger ones as calls, and the loop then spills its sums around each call).
+#if defined(__CUDACC__)
+#define SHOAL_PAIR __host__ __device__ __forceinline__
+#elif defined(__GNUC__)
+#define SHOAL_PAIR inline __attribute__((always_inline))
+#else
+#define SHOAL_PAIR inline
+#endif
+
 namespace shoal {
 // Pair arithmetic is single precision (as on the GPU); positions are double on the host.
 using real = float;

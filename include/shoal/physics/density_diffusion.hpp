@@ -28,7 +28,7 @@ struct DiffusionAccum {
 struct NoDiffusion {
   static constexpr bool active = false;
   static constexpr const char* name = "none";
-  SHOAL_HD void pair(DiffusionAccum&, real, real, real, real, real, real, bool) const {}
+  SHOAL_PAIR void pair(DiffusionAccum&, real, real, real, real, real, real, bool) const {}
 };
 
 struct MolteniColagrossi2009 {
@@ -36,7 +36,7 @@ struct MolteniColagrossi2009 {
   static constexpr const char* name = "MolteniColagrossi2009";
   real delta_2h_c0 = 0;
   // r_dot_gradw_over = (x_ab . grad W) / (r^2 + eta^2); dz = z_a - z_b.
-  SHOAL_HD void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real,
+  SHOAL_PAIR void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real,
                      real, bool wall_b) const {
     if (wall_b) { acc.discard = true; return; }
     acc.sum += delta_2h_c0 * (rho_a - rho_b) * volume_b * r_dot_gradw_over;
@@ -61,7 +61,7 @@ struct FourtakasTerm {
   static constexpr const char* name = kInnerOnly ? "Fourtakas2019" : "Fourtakas2019Full";
   real delta_2h_c0 = 0;
   HydrostaticDensity hydro;
-  SHOAL_HD void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real dz,
+  SHOAL_PAIR void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real dz,
                      real, bool wall_b) const {
     if (wall_b) {
       if (kInnerOnly) acc.discard = true;

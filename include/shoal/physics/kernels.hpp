@@ -28,14 +28,14 @@ struct WendlandC2 {
     alpha = real(a);
     grad_coef = real(-5.0 * a / (h_ * h_));
   }
-  SHOAL_HD real w(real r) const {
+  SHOAL_PAIR real w(real r) const {
     const real q = r * inv_h;
     const real t = real(1) - real(0.5) * q;
     const real t2 = t * t;
     return alpha * (real(1) + real(2) * q) * t2 * t2;
   }
   // F = (1/r) dW/dr, so that grad_a W_ab = F * (x_a - x_b).
-  SHOAL_HD real grad_factor(real r) const {
+  SHOAL_PAIR real grad_factor(real r) const {
     const real t = real(1) - real(0.5) * r * inv_h;
     return grad_coef * t * t * t;
   }
@@ -50,13 +50,13 @@ struct CubicSpline {
     alpha = real(dim == 2 ? 10.0 / (7.0 * kPi * h_ * h_) : 1.0 / (kPi * h_ * h_ * h_));
     inv_w_dp = real(1) / w(real(h_ / 1.5));
   }
-  SHOAL_HD real w(real r) const {
+  SHOAL_PAIR real w(real r) const {
     const real q = r * inv_h;
     if (q <= real(1)) return alpha * (real(1) - real(1.5) * q * q + real(0.75) * q * q * q);
     const real t = real(2) - q;
     return real(0.25) * alpha * t * t * t;
   }
-  SHOAL_HD real grad_factor(real r) const {
+  SHOAL_PAIR real grad_factor(real r) const {
     const real q = r * inv_h;
     if (q <= real(1)) return alpha * inv_h * inv_h * (real(-3) + real(2.25) * q);
     const real t = real(2) - q;

@@ -29,7 +29,7 @@ struct ShiftAccum {
 struct NoShifting {
   static constexpr bool active = false;
   static constexpr const char* name = "none";
-  SHOAL_HD void pair(ShiftAccum&, real, const Vec3f&, real, bool, bool) const {}
+  SHOAL_PAIR void pair(ShiftAccum&, real, const Vec3f&, real, bool, bool) const {}
 };
 
 struct StandardShifting {
@@ -38,7 +38,7 @@ struct StandardShifting {
   int mode = 3;  // 1 ignore walls, 2 ignore fixed walls, 3 full
 
   // r_dot_gradw = x_ab . grad_a W_ab; wall_b / fixed_b describe the neighbour.
-  SHOAL_HD void pair(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
+  SHOAL_PAIR void pair(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
                      bool fixed_b) const {
     acc.div_r += position_divergence_pair(volume_b, r_dot_gradw);
     if (wall_b) {
