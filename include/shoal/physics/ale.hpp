@@ -63,7 +63,7 @@ struct AleCorrection {
 
   // shift_a, shift_b: the shifting velocities û (zero for a wall b).
   SHOAL_PAIR void pair(AleAccum& s, real volume_b, real rho_a, real rho_b, const Vec3f& vel_a, const Vec3f& vel_b,
-                     const Vec3f& shift_a, const Vec3f& shift_b, const Vec3f& grad_w) const {
+                       const Vec3f& shift_a, const Vec3f& shift_b, const Vec3f& grad_w) const {
     const real fb = volume_b * dot(shift_b, grad_w);
     s.s_a += volume_b * dot(shift_a, grad_w);
     s.s_b += fb;

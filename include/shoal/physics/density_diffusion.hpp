@@ -37,7 +37,7 @@ struct MolteniColagrossi2009 {
   real delta_2h_c0 = 0;
   // r_dot_gradw_over = (x_ab . grad W) / (r^2 + eta^2); dz = z_a - z_b.
   SHOAL_PAIR void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real,
-                     real, bool wall_b) const {
+                       real, bool wall_b) const {
     if (wall_b) { acc.discard = true; return; }
     acc.sum += delta_2h_c0 * (rho_a - rho_b) * volume_b * r_dot_gradw_over;
   }
@@ -62,7 +62,7 @@ struct FourtakasTerm {
   real delta_2h_c0 = 0;
   HydrostaticDensity hydro;
   SHOAL_PAIR void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real dz,
-                     real, bool wall_b) const {
+                       real, bool wall_b) const {
     if (wall_b) {
       if (kInnerOnly) acc.discard = true;
       return;

@@ -48,7 +48,7 @@ struct DivergenceCleaning {
 
   // Pair acceleration of fluid particle a: -m_b (psi_a / rho_b + psi_b / rho_a) grad_a W_ab.
   SHOAL_PAIR Vec3f pair(real psi_a, real psi_b, real mass_b, real inv_rho_a, real inv_rho_b, const Vec3f& grad_w,
-                      bool wall_b) const {
+                        bool wall_b) const {
     const real psi_other = wall_b ? real(0) : psi_b;
     return grad_w * (-mass_b * (psi_a * inv_rho_b + psi_other * inv_rho_a));
   }

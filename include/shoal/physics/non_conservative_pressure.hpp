@@ -55,7 +55,7 @@ struct NonConservativePressure {
   // x_ab = x_a - x_b, grad_w = grad_factor * x_ab; symmetric_term: the symmetric pair acceleration of the
   // pressure of b on a.
   SHOAL_PAIR void pair(NcPressureAccum& s, const Vec3f& symmetric_term, real volume_b, real press_a, real press_b,
-                     const Vec3f& grad_w, const Vec3f& x_ab, real w_ab) const {
+                       const Vec3f& grad_w, const Vec3f& x_ab, real w_ab) const {
     s.symmetric += symmetric_term;
     s.difference += grad_w * (volume_b * (press_b - press_a));
     const Vec3f g = grad_w * (-volume_b);  // L += V_b grad W (x) (x_b - x_a)

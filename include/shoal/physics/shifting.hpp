@@ -39,7 +39,7 @@ struct StandardShifting {
 
   // r_dot_gradw = x_ab . grad_a W_ab; wall_b / fixed_b describe the neighbour.
   SHOAL_PAIR void pair(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
-                     bool fixed_b) const {
+                       bool fixed_b) const {
     acc.div_r += position_divergence_pair(volume_b, r_dot_gradw);
     if (wall_b) {
       if (mode == 1 || (mode == 2 && fixed_b)) { acc.cancel = true; return; }

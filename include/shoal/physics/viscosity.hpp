@@ -19,7 +19,7 @@ struct ArtificialViscosity {
   // Acceleration contribution for one pair (to be added to du_a/dt).
   // inv_r2_eta2 = 1/(r^2 + eta^2), computed once per pair by the caller.
   SHOAL_PAIR Vec3f pair(const Vec3f& r_ab, real inv_r2_eta2, const Vec3f& vel_ab, real rho_a, real rho_b, real mass_b,
-                      const Vec3f& grad_w, bool wall_pair) const {
+                        const Vec3f& grad_w, bool wall_pair) const {
     const real vr = dot(vel_ab, r_ab);
     if (vr >= 0) return Vec3f();
     const real coef = wall_pair ? alpha_c0_h * bound_factor : alpha_c0_h;
@@ -34,7 +34,7 @@ struct LaminarViscosity {
   real bound_factor = 1;
 
   SHOAL_PAIR Vec3f pair(const Vec3f& r_ab, real inv_r2_eta2, const Vec3f& vel_ab, real rho_a, real rho_b, real mass_b,
-                      const Vec3f& grad_w, bool wall_pair) const {
+                        const Vec3f& grad_w, bool wall_pair) const {
     const real n = wall_pair ? nu * bound_factor : nu;
     const real coef = mass_b * real(4) * n * dot(r_ab, grad_w) * inv_r2_eta2 / (rho_a + rho_b);
     return vel_ab * coef;
