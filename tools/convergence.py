@@ -11,7 +11,8 @@ from its checkpoint (`shoal run --restart`), so an interrupted batch resumes wit
 SIGINT or SIGTERM to the batch stops its runs cleanly (each writes its checkpoint). A progress line counts runs
 done and the ETA, and every --progress-every seconds (60) each running run's own progress line is printed
 (simulated time, steps/s, its ETA: shoal keeps it in RUN/progress.txt).
-At the end DIR/results.csv and DIR/results.json hold one row per run: particles, steps, wall time,
+At the end DIR/results.csv and DIR/results.json hold one row per finished run, this command's and those earlier
+commands into the same DIR left finished (kept_rows()): particles, steps, wall time,
 particle-steps/s, machine and backend, and the case's accuracy metrics (metrics()). Formulation presets
 live in tools/formulations.json.
 """
@@ -56,6 +57,20 @@ def finished(run_dir):
         return so.run_info(run_dir).get("status") == "finished"
     except (OSError, ValueError):
         return False
+
+
+def kept_rows(out, case, names):
+    """Rows of DIR/results.json from earlier commands on the same case whose runs are not among `names` (this
+    command's) and still finished: a batch grown by several commands (another h/dp, another formulation) keeps
+    every finished run in its results, and a command stopped before any run ended removes none."""
+    try:
+        with open(os.path.join(out, "results.json")) as f:
+            old = json.load(f)
+    except (OSError, ValueError):
+        return []
+    if os.path.abspath(old.get("case", "")) != os.path.abspath(case):
+        return []
+    return [r for r in old.get("runs", []) if r.get("run") not in names and finished(os.path.join(out, r["run"]))]
 
 
 def progress_lines(run_dirs):
@@ -328,6 +343,7 @@ def main(argv=None):
     for sig, handler in previous.items():
         signal.signal(sig, handler)
     rows = [collect(d, args.case, *c) for c, d in todo if finished(d)]
+    rows += kept_rows(args.out, args.case, {os.path.basename(d) for _, d in todo})
     keys = []
     for r in rows:
         keys += [k for k in r if k not in keys]

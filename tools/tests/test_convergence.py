@@ -69,6 +69,20 @@ def test_an_hdp_study_is_reported_at_equal_dp_and_never_as_a_refinement(tmp_path
     assert "| ncp | 0.015 | 1.5 | " not in text.split("at the same dp and h/dp")[1]
 
 
+def test_results_keep_the_finished_runs_of_earlier_commands(tmp_path):
+    case = os.path.join(ROOT, "cases", "PistonWaves.xml")
+    for name, status in (("a_dp0.015_hdp2", "finished"), ("b_dp0.015_hdp1.3", "running")):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "run.json").write_text(json.dumps({"status": status}))
+    rows = [{"run": "a_dp0.015_hdp2", "H_error": 0.0}, {"run": "b_dp0.015_hdp1.3", "H_error": 0.1},
+            {"run": "gone_dp0.03", "H_error": 0.2}]
+    (tmp_path / "results.json").write_text(json.dumps({"case": case, "runs": rows}))
+    # this command's own runs are collected afresh; of the others only those still finished on disk stay
+    assert convergence.kept_rows(str(tmp_path), case, set()) == rows[:1]
+    assert convergence.kept_rows(str(tmp_path), case, {"a_dp0.015_hdp2"}) == []
+    assert convergence.kept_rows(str(tmp_path), os.path.join(ROOT, "cases", "StillWater2D.xml"), set()) == []
+
+
 def write_run(d, case, gauges, dp=0.03, wall=100.0):
     os.makedirs(os.path.join(d, "gauges"), exist_ok=True)
     info = {"status": "finished", "case": case, "backend": "cpu (test)",
