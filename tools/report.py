@@ -96,6 +96,30 @@ def halving_cost(e1, w1, e2, w2):
     return (w2 / w1) ** (math.log(2) / math.log(abs(e1) / abs(e2)))
 
 
+def refinement_lines(runs, names, metric):
+    """The refinement table: per series, the fitted order in dp and the cost of each refinement; none where no
+    series has two dps (an h/dp study at one dp has no refinement to show)."""
+    forms = sorted(set(names.values()))
+    if not any(len({r["dp"] for r in runs if names[r["run"]] == f and metric in r}) > 1 for f in forms):
+        return []
+    lines = ["| formulation | fitted order in dp | refinement | time factor | abs. error factor | "
+             "halving the error costs |", "|---|---|---|---|---|---|"]
+    for f in forms:
+        rs = sorted([r for r in runs if names[r["run"]] == f and metric in r], key=lambda r: -r["dp"])
+        order = fit_order([r["dp"] for r in rs], [r[metric] for r in rs])
+        o = f"{order:.2f}" if order is not None else "-"
+        if len(rs) < 2:
+            lines.append(f"| {f} | {o} | - | - | - | - |")
+        for a, c in zip(rs[:-1], rs[1:]):
+            hc = halving_cost(a[metric], a["wall_s"], c[metric], c["wall_s"])
+            ef = abs(a[metric]) / abs(c[metric]) if c[metric] else float("inf")
+            # Below a 1.2x gain the extrapolation to a halving is meaningless (it diverges as the gain -> 1).
+            verdict = "no gain" if not hc else ("too little gain to extrapolate" if ef < 1.2 else "%.1f× the time" % hc)
+            lines.append(f"| {f} | {o} | dp {a['dp']:g} → {c['dp']:g} | {c['wall_s'] / a['wall_s']:.2f}× | "
+                         f"{ef:.2f}× | {verdict} |")
+    return lines + [""]
+
+
 def section(b, metric, img_dir, page_dir, index):
     runs = b["runs"]
     lines = [f"## {os.path.basename(b['case'])} — batch `{b['dir']}`", "",
@@ -126,26 +150,7 @@ def section(b, metric, img_dir, page_dir, index):
                 lines.append(f"| {f} | {dp:g} | {hdp:g} | {e:.4g} | {w:.4g} | {'-' if tf is None else f'{tf:.2f}×'} | "
                              f"{'-' if ef is None else f'{ef:.2f}×'} |")
             lines.append("")
-        forms = sorted(set(names.values()))
-        refined = [f for f in forms if len({r["dp"] for r in runs if names[r["run"]] == f and metric in r}) > 1]
-        if refined:  # an h/dp study at one dp has no refinement to show
-            lines += ["| formulation | fitted order in dp | refinement | time factor | abs. error factor | "
-                      "halving the error costs |", "|---|---|---|---|---|---|"]
-        for f in (forms if refined else []):
-            rs = sorted([r for r in runs if names[r["run"]] == f and metric in r], key=lambda r: -r["dp"])
-            order = fit_order([r["dp"] for r in rs], [r[metric] for r in rs])
-            o = f"{order:.2f}" if order is not None else "-"
-            if len(rs) < 2:
-                lines.append(f"| {f} | {o} | - | - | - | - |")
-            for a, c in zip(rs[:-1], rs[1:]):
-                hc = halving_cost(a[metric], a["wall_s"], c[metric], c["wall_s"])
-                ef = abs(a[metric]) / abs(c[metric]) if c[metric] else float("inf")
-                # Below a 1.2x gain the extrapolation to a halving is meaningless (it diverges as the gain -> 1).
-                verdict = "no gain" if not hc else ("too little gain to extrapolate" if ef < 1.2 else "%.1f× the time" % hc)
-                lines.append(f"| {f} | {o} | dp {a['dp']:g} → {c['dp']:g} | {c['wall_s'] / a['wall_s']:.2f}× | "
-                             f"{ef:.2f}× | {verdict} |")
-        if refined:
-            lines.append("")
+        lines += refinement_lines(runs, names, metric)
         plain = sorted({r["formulation"] for r in runs})
         ref = next((f for f in ("base", "std") if f in plain), plain[0])
         base = {(r["dp"], r.get("hdp")): r for r in runs if r["formulation"] == ref}
