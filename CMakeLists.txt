@@ -11,7 +11,17 @@ else()
 endif()
 option(SHOAL_CUDA "Compile the CUDA parts (on when nvcc is found)" ${_shoal_cuda_default})
 option(SHOAL_MPI "Find Open MPI for the domain-decomposed build" OFF)
-option(SHOAL_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
+# -march=native (AVX2/AVX-512 and FMA where the CPU has them) makes the CPU backend 1.2x faster on an advanced-shifting
+# case (docs/performance.md). On by default: Shoal is built on the machine that runs it (`make run`, CI). Turn it off
+# for a binary that must run on other CPUs (-DSHOAL_NATIVE=OFF).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native SHOAL_HAVE_MARCH_NATIVE)
+if(SHOAL_HAVE_MARCH_NATIVE AND NOT CMAKE_CROSSCOMPILING)
+  set(_shoal_native_default ON)
+else()
+  set(_shoal_native_default OFF)
+endif()
+option(SHOAL_NATIVE "Optimise the host code for this machine's CPU (-march=native)" ${_shoal_native_default})
 option(SHOAL_BUILD_TESTS "Build the tests" ON)
 option(SHOAL_BUILD_BENCH "Build the benchmarks" ON)
 
@@ -99,8 +109,13 @@ target_compile_definitions(shoal_core PRIVATE SHOAL_VERSION="${PROJECT_VERSION}"
 add_dependencies(shoal_core shoal_git_commit)
 target_compile_options(shoal_core PRIVATE ${SHOAL_WARNINGS})
 if(SHOAL_NATIVE)
-  target_compile_options(shoal_core PUBLIC -march=native)
+  if(NOT SHOAL_HAVE_MARCH_NATIVE)
+    message(FATAL_ERROR "SHOAL_NATIVE=ON but ${CMAKE_CXX_COMPILER} does not accept -march=native: configure with -DSHOAL_NATIVE=OFF")
+  endif()
+  set(SHOAL_ARCH_OPTIONS $<$<COMPILE_LANGUAGE:CXX>:-march=native>)  # host C++ only, not nvcc
 endif()
+target_compile_options(shoal_core PUBLIC ${SHOAL_ARCH_OPTIONS})
+message(STATUS "Shoal: -march=native ${SHOAL_NATIVE}")
 
 if(SHOAL_CUDA)
   target_link_libraries(shoal_core PUBLIC CUDA::cudart)

@@ -10,7 +10,7 @@ target_include_directories(shoal_core_without_ddt PUBLIC ${CMAKE_SOURCE_DIR}/inc
 target_link_libraries(shoal_core_without_ddt PUBLIC Eigen3::Eigen tinyxml2::tinyxml2 OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
 target_include_directories(shoal_core_without_ddt PRIVATE ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(shoal_core_without_ddt PUBLIC SHOAL_NO_DENSITY_DIFFUSION_CODE)
-target_compile_options(shoal_core_without_ddt PRIVATE ${SHOAL_WARNINGS})
+target_compile_options(shoal_core_without_ddt PRIVATE ${SHOAL_WARNINGS} PUBLIC ${SHOAL_ARCH_OPTIONS})
 add_executable(bench_forces_without_ddt_code EXCLUDE_FROM_ALL bench_forces.cpp)
 target_link_libraries(bench_forces_without_ddt_code PRIVATE shoal_core_without_ddt)
 
