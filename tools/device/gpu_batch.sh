@@ -1,0 +1,55 @@
+#!/bin/bash
+# The GPU rows of docs/ in one call to a GPU machine: configures and builds build-gpu with CUDA, runs the CUDA
+# tests, then the named jobs side by side on the card until a deadline. Runs cut by the deadline are stopped
+# with SIGTERM, so that each writes its checkpoint: bring the batch folder back and call again with the same
+# jobs to go on (tools/convergence.py resumes from run.json and the checkpoints).
+# usage: DEADLINE=S BATCH=DIR tools/device/gpu_batch.sh JOB...
+#   DEADLINE  seconds from the start for everything (default 540); BATCH  where runs and logs go (default runs/gpu)
+#   TINYXML2  a TinyXML2 copy made by tools/device/pack_tinyxml2.sh (default .carry/tinyxml2), used if it exists
+#   JOB       one of the names below, or NAME:COMMAND for anything else (run with bash -c, log in BATCH/NAME.log)
+set -u
+start=$SECONDS
+deadline=${DEADLINE:-540}
+batch=${BATCH:-runs/gpu}
+mkdir -p "$batch"
+left() { echo $((deadline - (SECONDS - start))); }
+py=python3; [[ -x .venv/bin/python3 ]] && py=.venv/bin/python3
+conv="$py tools/convergence.py cases/PistonWaves.xml --backend cuda --shoal build-gpu/shoal --progress-every 120"
+job_command() {
+  case $1 in
+    cuda-tests)      echo "ctest --test-dir build-gpu -L cuda --output-on-failure" ;;
+    ncp-test)        echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_regression_piston_ncp" ;;
+    stability)       echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability" ;;
+    stability-steep) echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability --gtest_filter='*Steep*'" ;;
+    stability-slow)  echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability_slow" ;;
+    # The seed's study 1 (issue 9): standard vs advanced vs advanced + ALE, h/dp 2.0, 16 s, one dp per job.
+    study1-*)        echo "$conv --dp ${1#study1-} --hdp 2.0 --formulations std adv adv-ale --jobs 3 --set TimeMax=16 --set TimeOut=8 -o $batch/study1" ;;
+    # The seed's study 2 (issues 5 and 9): ALE alone and with the NC pressure at h/dp 2.0, 1.5, 1.3, dp 0.015.
+    study2)          echo "$conv --dp 0.015 --hdp 2.0 1.5 1.3 --formulations adv-ale2 adv-ale2-ncp --jobs 6 --set TimeMax=14 --set TimeOut=1 -o $batch/study2" ;;
+    *:*)             echo "${1#*:}" ;;
+    *)               return 1 ;;
+  esac
+}
+for j in "$@"; do
+  job_command "$j" > /dev/null || { echo "gpu_batch: unknown job '$j'" >&2; exit 2; }
+done
+
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$batch/gpu.txt"
+xml=()
+[[ -d ${TINYXML2:-.carry/tinyxml2} ]] && xml=(-Dtinyxml2_DIR="$(realpath "${TINYXML2:-.carry/tinyxml2}")/lib/x86_64-linux-gnu/cmake/tinyxml2")
+cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSHOAL_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES="${ARCH:-90}" "${xml[@]}" \
+  > "$batch/configure.log" 2>&1 || { tail -40 "$batch/configure.log"; exit 1; }
+cmake --build build-gpu -j "$(nproc)" > "$batch/build.log" 2>&1 || { grep -m20 -B2 -A6 "error" "$batch/build.log"; exit 1; }
+echo "gpu_batch: built in $((SECONDS - start)) s, $(left) s left"
+
+pids=()
+for j in "$@"; do
+  name=${j%%:*}
+  cmd=$(job_command "$j")
+  limit=$(( $(left) - 40 )); (( limit > 0 )) || limit=1
+  (timeout --signal=TERM --kill-after=30 "$limit" bash -c "$cmd" > "$batch/$name.log" 2>&1
+   echo "gpu_batch: $name exited $? at $((SECONDS - start)) s" | tee -a "$batch/$name.log") &
+  pids+=($!)
+done
+wait "${pids[@]}"
+for j in "$@"; do echo "=== ${j%%:*}"; tail -15 "$batch/${j%%:*}.log"; done
