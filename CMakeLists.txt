@@ -11,17 +11,14 @@ else()
 endif()
 option(SHOAL_CUDA "Compile the CUDA parts (on when nvcc is found)" ${_shoal_cuda_default})
 option(SHOAL_MPI "Find Open MPI for the domain-decomposed build" OFF)
-# -march=native (AVX2/AVX-512 and FMA where the CPU has them) makes the CPU backend 1.2x faster on an advanced-shifting
-# case (docs/performance.md). On by default: Shoal is built on the machine that runs it (`make run`, CI). Turn it off
-# for a binary that must run on other CPUs (-DSHOAL_NATIVE=OFF).
+# -march=native lets the compiler contract a*b + c into FMA instructions and use the CPU's vector units: the CPU
+# backend runs 1.2x faster on an advanced-shifting case (docs/performance.md). Off by default: FMA contraction
+# changes the rounding, so the gauges stop being bitwise those of a portable build, and the reference gauges of
+# the regression suite (tests/reference/, compared to 1e-3 on any x86-64 machine) are of the portable build.
+# Turn it on for production runs on the machine that built the binary (-DSHOAL_NATIVE=ON).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native SHOAL_HAVE_MARCH_NATIVE)
-if(SHOAL_HAVE_MARCH_NATIVE AND NOT CMAKE_CROSSCOMPILING)
-  set(_shoal_native_default ON)
-else()
-  set(_shoal_native_default OFF)
-endif()
-option(SHOAL_NATIVE "Optimise the host code for this machine's CPU (-march=native)" ${_shoal_native_default})
+option(SHOAL_NATIVE "Optimise the host code for this machine's CPU (-march=native, FMA contraction)" OFF)
 option(SHOAL_BUILD_TESTS "Build the tests" ON)
 option(SHOAL_BUILD_BENCH "Build the benchmarks" ON)
 

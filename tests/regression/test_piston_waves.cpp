@@ -9,7 +9,10 @@
 //  2. Against reference gauges: every gauge CSV equals tests/reference/PistonWaves/<gauge>.csv to 1e-3 (m or
 //     m/s), so that any change in the physics shows up. The run is deterministic (gather loops, no atomics),
 //     so on one machine the difference is zero; the tolerance only absorbs libm differences between
-//     machines. To regenerate after an intended change (say why in the commit):
+//     machines. A build with -DSHOAL_NATIVE=ON skips this comparison (and says so): its FMA contraction rounds
+//     differently, and the particle noise of two differently rounded runs differs by ~2 mm in elevation after
+//     14 s (measured 2026-12-19), which is not a change of the physics; the comparison against theory still runs.
+//     To regenerate after an intended change (say why in the commit), in a build with SHOAL_NATIVE=OFF:
 //         SHOAL_REGENERATE_REFERENCE=1 build/tests/test_regression_piston_waves
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -67,6 +70,10 @@ TEST_F(PistonWaves, GaugesEqualTheReferenceFiles) {
   ASSERT_EQ(summary_.status, "finished") << summary_.message;
   const fs::path ref = fs::path(SHOAL_SOURCE_DIR) / "tests" / "reference" / "PistonWaves";
   const bool regenerate = std::getenv("SHOAL_REGENERATE_REFERENCE") != nullptr;
+#ifdef SHOAL_NATIVE_BUILD
+  GTEST_SKIP() << "built with -DSHOAL_NATIVE=ON: the reference gauges are of the portable build (FMA contraction "
+                  "rounds differently); configure with -DSHOAL_NATIVE=OFF to compare (and to regenerate) them";
+#endif
   int compared = 0;
   for (const auto& entry : fs::directory_iterator(dir_ / "gauges")) {
     const fs::path mine = entry.path(), theirs = ref / entry.path().filename();
