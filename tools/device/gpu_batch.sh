@@ -1,6 +1,6 @@
 #!/bin/bash
-# The GPU rows of docs/ in one call to a GPU machine: configures and builds build-gpu with CUDA, runs the CUDA
-# tests, then the named jobs side by side on the card until a deadline. Runs cut by the deadline are stopped
+# The GPU rows of docs/ in one call to a GPU machine: configures and builds build-gpu with CUDA, then runs the
+# named jobs (the CUDA tests among them if `cuda-tests` is named) side by side on the card until a deadline. Runs cut by the deadline are stopped
 # with SIGTERM, so that each writes its checkpoint: bring the batch folder back and call again with the same
 # jobs to go on (tools/convergence.py resumes from run.json and the checkpoints).
 # usage: DEADLINE=S BATCH=DIR tools/device/gpu_batch.sh JOB...
@@ -14,6 +14,8 @@ batch=${BATCH:-runs/gpu}
 mkdir -p "$batch"
 left() { echo $((deadline - (SECONDS - start))); }
 py=python3; [[ -x .venv/bin/python3 ]] && py=.venv/bin/python3
+cmake=cmake; [[ -x .venv/bin/cmake ]] && cmake=.venv/bin/cmake  # here Debian's cmake cannot drive nvcc 13 (README)
+tinyxml2=${TINYXML2:-.carry/tinyxml2}
 conv="$py tools/convergence.py cases/PistonWaves.xml --backend cuda --shoal build-gpu/shoal --progress-every 120"
 job_command() {
   case $1 in
@@ -36,10 +38,10 @@ done
 
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$batch/gpu.txt"
 xml=()
-[[ -d ${TINYXML2:-.carry/tinyxml2} ]] && xml=(-Dtinyxml2_DIR="$(realpath "${TINYXML2:-.carry/tinyxml2}")/lib/x86_64-linux-gnu/cmake/tinyxml2")
-cmake -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSHOAL_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES="${ARCH:-90}" "${xml[@]}" \
+[[ -d $tinyxml2 ]] && xml=(-Dtinyxml2_DIR="$(realpath "$tinyxml2")/lib/x86_64-linux-gnu/cmake/tinyxml2")
+"$cmake" -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSHOAL_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES="${ARCH:-90}" "${xml[@]}" \
   > "$batch/configure.log" 2>&1 || { tail -40 "$batch/configure.log"; exit 1; }
-cmake --build build-gpu -j "$(nproc)" > "$batch/build.log" 2>&1 || { grep -m20 -B2 -A6 "error" "$batch/build.log"; exit 1; }
+"$cmake" --build build-gpu -j "$(nproc)" > "$batch/build.log" 2>&1 || { grep -m20 -B2 -A6 "error" "$batch/build.log"; exit 1; }
 echo "gpu_batch: built in $((SECONDS - start)) s, $(left) s left"
 
 pids=()
