@@ -7,10 +7,18 @@
 #   DEADLINE  seconds from the start for everything (default 540); BATCH  where runs and logs go (default runs/gpu)
 #   TINYXML2  a TinyXML2 copy made by tools/device/pack_tinyxml2.sh (default .carry/tinyxml2), used if it exists
 #   JOB       one of the names below, or NAME:COMMAND for anything else (run with bash -c, log in BATCH/NAME.log)
+#   STATE     a folder to carry the batch between calls (the machine may go back in between): at the start, if BATCH
+#             does not exist, it is unpacked from STATE/state.tgz.*; at the end BATCH (logs, run.json, gauges,
+#             checkpoints; not the particle snapshots) is packed into STATE_OUT/state.tgz.* in 15 MiB pieces, the
+#             size the device tool brings back. Bring them home into STATE and name it in the next call's carry.
 set -u
 start=$SECONDS
 deadline=${DEADLINE:-540}
 batch=${BATCH:-runs/gpu}
+if [[ -n ${STATE:-} && ! -d $batch ]] && compgen -G "$STATE/state.tgz.*" > /dev/null; then
+  mkdir -p "$(dirname "$batch")" && cat "$STATE"/state.tgz.* | tar xzf - -C "$(dirname "$batch")" \
+    && echo "gpu_batch: went on from the batch packed in $STATE"
+fi
 mkdir -p "$batch"
 left() { echo $((deadline - (SECONDS - start))); }
 py=python3; [[ -x .venv/bin/python3 ]] && py=.venv/bin/python3
@@ -55,3 +63,8 @@ for j in "$@"; do
 done
 wait "${pids[@]}"
 for j in "$@"; do echo "=== ${j%%:*}"; tail -15 "$batch/${j%%:*}.log"; done
+if [[ -n ${STATE_OUT:-} ]]; then
+  mkdir -p "$STATE_OUT"
+  tar czf - -C "$(dirname "$batch")" --exclude=particles "$(basename "$batch")" | split -b 15M - "$STATE_OUT/state.tgz."
+  echo "gpu_batch: packed $batch into $STATE_OUT ($(du -ch "$STATE_OUT"/state.tgz.* | tail -1 | cut -f1))"
+fi
