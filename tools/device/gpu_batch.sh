@@ -7,10 +7,11 @@
 #   DEADLINE  seconds from the start for everything (default 540); BATCH  where runs and logs go (default runs/gpu)
 #   TINYXML2  a TinyXML2 copy made by tools/device/pack_tinyxml2.sh (default .carry/tinyxml2), used if it exists
 #   JOB       one of the names below, or NAME:COMMAND for anything else (run with bash -c, log in BATCH/NAME.log)
-#   STATE     a folder to carry the batch between calls (the machine may go back in between): at the start, if BATCH
-#             does not exist, it is unpacked from STATE/state.tgz.*; at the end BATCH (logs, run.json, gauges,
-#             checkpoints; not the particle snapshots) is packed into STATE_OUT/state.tgz.* in 15 MiB pieces, the
-#             size the device tool brings back. Bring them home into STATE and name it in the next call's carry.
+#   STATE     a folder that carries the batch between calls (the machine may go back in between): at the start,
+#             if BATCH does not exist, it is unpacked from STATE/state.tgz.*
+#   STATE_OUT where the end packs BATCH (logs, run.json, gauges, checkpoints; not the particle snapshots) as
+#             state.tgz.* in 15 MiB pieces, the size the device tool brings back ($OUT there). Copy them home into
+#             STATE (e.g. .carry/state) and name that in the next call's carry.
 set -u
 start=$SECONDS
 deadline=${DEADLINE:-540}
