@@ -1,5 +1,6 @@
 // Issue 5's wave test (label `slow`: 2.1 hours on 2 CPU cores — 7,427 s, a -DSHOAL_NATIVE=ON build, 2026-12-19:
-// H -1.9 %, T 1.986 s; 8 minutes on an H100 shared with two other runs, with SHOAL_TEST_BACKEND=cuda): cases/PistonWaves.xml at 10 particles per wave height (dp = 0.015) and
+// H -1.9 %, T 1.986 s; 8 minutes on an H100 shared with two other runs, with SHOAL_TEST_BACKEND=cuda):
+// cases/PistonWaves.xml at 10 particles per wave height (dp = 0.015) and
 // h/dp = 1.5 — below the h/dp = 2.0 of the seed's shifting study, the resolution the seed says the
 // non-conservative pressure makes usable — with advanced shifting + ALE terms + non-conservative pressure
 // (Symplectic, as advanced shifting requires), 14 s. Reference: second-order Stokes theory

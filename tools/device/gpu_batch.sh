@@ -1,8 +1,8 @@
 #!/bin/bash
 # The GPU rows of docs/ in one call to a GPU machine: configures and builds build-gpu with CUDA, then runs the
-# named jobs (the CUDA tests among them if `cuda-tests` is named) side by side on the card until a deadline. Runs cut by the deadline are stopped
-# with SIGTERM, so that each writes its checkpoint: bring the batch folder back and call again with the same
-# jobs to go on (tools/convergence.py resumes from run.json and the checkpoints).
+# named jobs (the CUDA tests among them if `cuda-tests` is named) side by side on the card until a deadline.
+# Runs cut by the deadline are stopped with SIGTERM, so that each writes its checkpoint: bring the batch folder
+# back and call again with the same jobs to go on (tools/convergence.py resumes from run.json and checkpoints).
 # usage: DEADLINE=S BATCH=DIR tools/device/gpu_batch.sh JOB...
 #   DEADLINE  seconds from the start for everything (default 540); BATCH  where runs and logs go (default runs/gpu)
 #   TINYXML2  a TinyXML2 copy made by tools/device/pack_tinyxml2.sh (default .carry/tinyxml2), used if it exists
@@ -11,7 +11,7 @@
 #             if BATCH does not exist, it is unpacked from STATE/state.tgz.*
 #   STATE_OUT where the end packs BATCH (logs, run.json, gauges, checkpoints; not the particle snapshots) as
 #             state.tgz.* in 15 MiB pieces, the size the device tool brings back ($OUT there). Copy them home into
-#             STATE (e.g. .carry/state) and name that in the next call's carry.
+#             an emptied STATE (e.g. .carry/state: a stale piece would join the archive) and carry it next call.
 set -u
 start=$SECONDS
 deadline=${DEADLINE:-540}
@@ -65,7 +65,7 @@ done
 wait "${pids[@]}"
 for j in "$@"; do echo "=== ${j%%:*}"; tail -15 "$batch/${j%%:*}.log"; done
 if [[ -n ${STATE_OUT:-} ]]; then
-  mkdir -p "$STATE_OUT"
+  mkdir -p "$STATE_OUT" && rm -f "$STATE_OUT"/state.tgz.*  # pieces of an earlier, longer archive would join it
   tar czf - -C "$(dirname "$batch")" --exclude=particles "$(basename "$batch")" | split -b 15M - "$STATE_OUT/state.tgz."
   echo "gpu_batch: packed $batch into $STATE_OUT ($(du -ch "$STATE_OUT"/state.tgz.* | tail -1 | cut -f1))"
 fi
