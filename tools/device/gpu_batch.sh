@@ -12,6 +12,10 @@
 #   STATE_OUT where the end packs BATCH (logs, run.json, gauges, checkpoints; not the particle snapshots) as
 #             state.tgz.* in 15 MiB pieces, the size the device tool brings back ($OUT there). Copy them home into
 #             an emptied STATE (e.g. .carry/state: a stale piece would join the archive) and carry it next call.
+#   MPS       1: run the jobs under an NVIDIA MPS server of this batch's own (started here, stopped at the end),
+#             so that the kernels of small runs share the SMs instead of taking turns on the card (a 2D run of
+#             50,000 particles fills a fraction of an H100's SMs). No card setting changes: MPS is a user-space
+#             server. If it cannot start, or a probe run fails under it, the jobs run without it (the log says).
 set -u
 start=$SECONDS
 deadline=${DEADLINE:-540}
@@ -33,6 +37,9 @@ job_command() {
     stability)       echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability" ;;
     stability-steep) echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability --gtest_filter='*Steep*'" ;;
     stability-slow)  echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability_slow" ;;
+    # The 60 s still-water rows of the slow matrix in four processes (gtest shards), shard K of 4.
+    stillwater-[0-3]) echo "SHOAL_TEST_BACKEND=cuda GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=${1#stillwater-} \
+build-gpu/tests/test_stability_slow --gtest_filter='*StillWater*-*StillWaterLong_standard'" ;;
     # The seed's study 1 (issue 9): standard vs advanced vs advanced + ALE, h/dp 2.0, 16 s, one dp per job.
     study1-*)        echo "$conv --dp ${1#study1-} --hdp 2.0 --formulations std adv adv-ale --jobs 3 --set TimeMax=16 --set TimeOut=8 -o $batch/study1" ;;
     # The seed's study 2 (issues 5 and 9): ALE alone and with the NC pressure at h/dp 2.0, 1.5, 1.3, dp 0.015.
@@ -53,6 +60,21 @@ xml=()
 "$cmake" --build build-gpu -j "$(nproc)" > "$batch/build.log" 2>&1 || { grep -m20 -B2 -A6 "error" "$batch/build.log"; exit 1; }
 echo "gpu_batch: built in $((SECONDS - start)) s, $(left) s left"
 
+mps_stop() { :; }
+if [[ ${MPS:-0} == 1 ]]; then
+  export CUDA_MPS_PIPE_DIRECTORY=/tmp/shoal-mps-$$/pipe CUDA_MPS_LOG_DIRECTORY=/tmp/shoal-mps-$$/log
+  mkdir -p "$CUDA_MPS_PIPE_DIRECTORY" "$CUDA_MPS_LOG_DIRECTORY"
+  if nvidia-cuda-mps-control -d && build-gpu/shoal run cases/TaylorGreen2D.xml --backend cuda --max-steps 20 \
+       --quiet -o "$batch/mps_probe" > "$batch/mps_probe.log" 2>&1; then
+    echo "gpu_batch: jobs run under MPS (probe passed)"
+    mps_stop() { echo quit | nvidia-cuda-mps-control; }
+  else
+    echo "gpu_batch: MPS did not start or its probe failed (see $batch/mps_probe.log); jobs run without it"
+    echo quit | nvidia-cuda-mps-control 2> /dev/null
+    unset CUDA_MPS_PIPE_DIRECTORY CUDA_MPS_LOG_DIRECTORY
+  fi
+fi
+
 pids=()
 for j in "$@"; do
   name=${j%%:*}
@@ -63,6 +85,7 @@ for j in "$@"; do
   pids+=($!)
 done
 wait "${pids[@]}"
+mps_stop
 for j in "$@"; do echo "=== ${j%%:*}"; tail -15 "$batch/${j%%:*}.log"; done
 if [[ -n ${STATE_OUT:-} ]]; then
   mkdir -p "$STATE_OUT" && rm -f "$STATE_OUT"/state.tgz.*  # pieces of an earlier, longer archive would join it
