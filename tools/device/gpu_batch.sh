@@ -40,8 +40,10 @@ job_command() {
     # The 60 s still-water rows of the slow matrix in four processes (gtest shards), shard K of 4.
     stillwater-[0-3]) echo "SHOAL_TEST_BACKEND=cuda GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=${1#stillwater-} \
 build-gpu/tests/test_stability_slow --gtest_filter='*StillWater*-*StillWaterLong_standard'" ;;
-    # The seed's study 1 (issue 9): standard vs advanced vs advanced + ALE, h/dp 2.0, 16 s, one dp per job.
-    study1-*)        echo "$conv --dp ${1#study1-} --hdp 2.0 --formulations std adv adv-ale --jobs 3 --set TimeMax=16 --set TimeOut=8 -o $batch/study1" ;;
+    # The seed's study 1 (issue 9): standard vs advanced vs advanced + ALE, h/dp 2.0, 16 s; the dps after the dash,
+    # comma-separated (study1-0.03,0.015), in one batch so that the report fits an order over them.
+    study1-*)        d=${1#study1-}; echo "$conv --dp ${d//,/ } --hdp 2.0 --formulations std adv adv-ale --jobs 9 \
+--set TimeMax=16 --set TimeOut=8 -o $batch/study1" ;;
     # The seed's study 2 (issues 5 and 9): ALE alone and with the NC pressure at h/dp 2.0, 1.5, 1.3, dp 0.015.
     study2)          echo "$conv --dp 0.015 --hdp 2.0 1.5 1.3 --formulations adv-ale2 adv-ale2-ncp --jobs 6 --set TimeMax=14 --set TimeOut=1 -o $batch/study2" ;;
     *:*)             echo "${1#*:}" ;;
