@@ -37,8 +37,9 @@ job_command() {
     stability)       echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability" ;;
     stability-steep) echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability --gtest_filter='*Steep*'" ;;
     stability-slow)  echo "SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability_slow" ;;
-    # The 60 s still-water rows of the slow matrix in four processes (gtest shards), shard K of 4.
-    stillwater-[0-3]) echo "SHOAL_TEST_BACKEND=cuda GTEST_TOTAL_SHARDS=4 GTEST_SHARD_INDEX=${1#stillwater-} \
+    # The 60 s still-water rows of the slow matrix (the standard row is in docs/stability.md) in N processes
+    # (gtest shards): stillwater-K-N runs shard K of N.
+    stillwater-*-*)  k=${1#stillwater-}; echo "SHOAL_TEST_BACKEND=cuda GTEST_TOTAL_SHARDS=${k#*-} GTEST_SHARD_INDEX=${k%-*} \
 build-gpu/tests/test_stability_slow --gtest_filter='*StillWater*-*StillWaterLong_standard'" ;;
     # The seed's study 1 (issue 9): standard vs advanced vs advanced + ALE, h/dp 2.0, 16 s; the dps after the dash,
     # comma-separated (study1-0.03,0.015), in one batch so that the report fits an order over them.
