@@ -20,8 +20,8 @@ struct BoxSpec {  // axis-aligned box [min, max]
   SourceRef src;
 };
 
-// Walls drawn as `layers` layers of boundary particles around the interior box, outside it; the top
-// is open unless closed_top.
+// Walls drawn as `layers` layers of boundary particles around the interior box, outside it, at (k + 1/2) dp
+// from each face (src/case/generate.cpp, wall_axis); the top is open unless closed_top.
 struct TankSpec {
   BoxSpec interior;
   int layers = 1;

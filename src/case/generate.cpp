@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 #include <tuple>
+#include <vector>
 
 #include "shoal/core/error.hpp"
 #include "shoal/physics/eos.hpp"
@@ -65,6 +66,44 @@ WallShell shell_of(const TankSpec& t, double dp, int dim) {
   return s;
 }
 
+// The coordinates of a tank's wall particles along one axis of its interior [min, max]. Each wall face
+// gets its `layers` layers at (k + 1/2) dp outside the face, whatever the interior's length, so that the
+// wall has the same thickness and stands at the same distance from the face at both ends. Between the
+// faces, m = round(L / dp) points at (i + 1/2) L / m fill the face exactly (spacing dp when L is a
+// multiple of dp, within dp / 2m of it otherwise), so that a wall has no hole at a far corner.
+// `in_wall[i]` says whether coordinate i lies in a wall layer (outside the interior).
+struct WallAxis {
+  std::vector<double> at;
+  std::vector<bool> in_wall;
+};
+
+WallAxis wall_axis(double min, double max, double dp, int layers, bool lower, bool upper) {
+  WallAxis a;
+  const auto add = [&](double x, bool wall) { a.at.push_back(x); a.in_wall.push_back(wall); };
+  if (lower)
+    for (int k = layers - 1; k >= 0; --k) add(min - (k + 0.5) * dp, true);
+  const long m = std::max(1L, long(std::lround((max - min) / dp)));
+  const double s = (max - min) / double(m);
+  for (long i = 0; i < m; ++i) add(min + (i + 0.5) * s, false);
+  if (upper)
+    for (int k = 0; k < layers; ++k) add(max + (k + 0.5) * dp, true);
+  return a;
+}
+
+// Visit the wall particles of tank t: the points of the three axes' coordinates with at least one
+// coordinate in a wall layer. A 2D tank has the single y = 0.
+template <class F>
+void for_each_wall_point(const TankSpec& t, double dp, int dim, F f) {
+  const BoxSpec& b = t.interior;
+  const WallAxis x = wall_axis(b.min.x, b.max.x, dp, t.layers, true, true);
+  const WallAxis y = dim == 2 ? WallAxis{{0.0}, {false}} : wall_axis(b.min.y, b.max.y, dp, t.layers, true, true);
+  const WallAxis z = wall_axis(b.min.z, b.max.z, dp, t.layers, true, t.closed_top);
+  for (std::size_t k = 0; k < z.at.size(); ++k)
+    for (std::size_t j = 0; j < y.at.size(); ++j)
+      for (std::size_t i = 0; i < x.at.size(); ++i)
+        if (x.in_wall[i] || y.in_wall[j] || z.in_wall[k]) f(Vec3d(x.at[i], y.at[j], z.at[k]));
+}
+
 }  // namespace
 
 long lattice_count(double length, double dp) { return long(std::floor(length / dp + 1e-6)); }
@@ -118,9 +157,7 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
     const WallShell s = shell_of(t, dp, dim);
     shells.push_back(s);
     const size_t before = parts.size();
-    for_each_point(s.outer.min, s.outer.max, dp, dim, [&](const Vec3d& p) {
-      if (!inside(p, s.inner, dim)) add_bound(p, -1);
-    });
+    for_each_wall_point(t, dp, dim, [&](const Vec3d& p) { add_bound(p, -1); });
     if (parts.size() == before)
       throw CaseError(spec.file, t.interior.src.line, "<tank>", "makes no boundary particles", "check min/max and dp");
   }
@@ -188,10 +225,11 @@ double estimate_particle_count(const CaseSpec& spec, double dp) {
   for (const auto& f : spec.geometry.fluid) n += count(f.min, f.max);
   for (const auto& s : spec.geometry.solids) n += count(s.box.min, s.box.max);
   for (const auto& s : spec.geometry.slopes) n += s.layers * norm(s.to - s.from) / dp;
-  for (const auto& t : spec.geometry.tanks) {
-    const double w = t.layers * dp;
-    const Vec3d grow(w, dim == 3 ? w : 0.0, w);
-    n += count(t.interior.min - grow, t.interior.max + grow) - count(t.interior.min, t.interior.max);
+  for (const auto& t : spec.geometry.tanks) {  // the count of for_each_wall_point
+    const Vec3d s = t.interior.max - t.interior.min;
+    const auto faces = [&](double length) { return double(std::max(1L, long(std::lround(length / dp)))); };
+    const double x = faces(s.x), y = dim == 2 ? 1.0 : faces(s.y), z = faces(s.z), w = 2.0 * t.layers;
+    n += (x + w) * (dim == 2 ? 1.0 : y + w) * (z + (t.closed_top ? w : w / 2)) - x * y * z;
   }
   return n;
 }

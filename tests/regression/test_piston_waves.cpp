@@ -3,8 +3,9 @@
 //  1. Against theory (../shared/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing
 //     height at x = 6.5 m over the waves after the ramp and the arrival of the wave train (t >= 7.6 s)
 //     within 10 % of H. Why 10 %: at 5 particles per wave height WCSPH loses height to numerical
-//     dissipation (we measure -7 %; DualSPHysics 5.4 loses 10.6 % on this set-up at this resolution,
-//     ../shared/reference/performance-anchors.md); the 5 % target belongs to H/dp = 10 (docs/validation.md).
+//     dissipation (we measure -6.5 %; -7 % before tank walls were laid out from their faces, 2026-12-20; DualSPHysics
+//     5.4 loses 10.6 % on this set-up at this resolution, ../shared/reference/performance-anchors.md); the 5 %
+//     target belongs to H/dp = 10 (docs/validation.md).
 //     The period within 2 % (the piston's period is exact; the gauge's zero crossings are sampled at 0.02 s).
 //  2. Against reference gauges: every gauge CSV equals tests/reference/PistonWaves/<gauge>.csv to 1e-3 (m or
 //     m/s), so that any change in the physics shows up. The run is deterministic (gather loops, no atomics),

@@ -2,7 +2,10 @@
 // P = rho0 g (H - z) exactly (Tait inverse); c0, B and masses follow the documented formulas.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "case/generate.hpp"
 #include "case/loader.hpp"
@@ -65,6 +68,47 @@ TEST(Generate, FluidNeverInsideSolids) {
     }
   // ids are 0..n-1 in generation order
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p.id[i], i);
+}
+
+// A tank wall is `layers` thick at (k + 1/2) dp outside each of its faces, at both ends of every axis, whether
+// or not the interior is a whole number of dp long (PistonWaves: 16 m; 16 / 0.015 and 16 / 0.03 are not whole).
+// Before this rule the far wall got two layers at dp 0.015 (a lattice anchored at the near corner), and fluid
+// particles came to rest among them (docs/validation.md). Along a face the wall has no hole: consecutive
+// bottom-layer particles are at most dp apart (here dp (1 + 1/2m) for m = round(16 / dp)).
+TEST(Generate, TankWallsHaveEveryLayerAtBothEnds) {
+  for (const char* dp_text : {"0.06", "0.04", "0.03", "0.02", "0.015", "0.0075"}) {
+    SCOPED_TRACE(dp_text);
+    const double dp = std::stod(dp_text);
+    Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml", {{"dp", dp_text}}));
+    const Particles& p = sim.initial_particles();
+    std::set<long> beyond_end, behind_start, below_bottom, above_lid;  // wall coordinates in units of dp/1000
+    std::vector<double> bottom_row;
+    const auto key = [&](double v) { return std::lround(v / dp * 1000); };
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.type[i] != kFixedBound) continue;
+      const Vec3d r(p.pos[i]);
+      if (r.x > 15.5) beyond_end.insert(key(r.x - 15.5));
+      if (r.x < -0.5) behind_start.insert(key(-0.5 - r.x));
+      if (r.z < 0) below_bottom.insert(key(-r.z));
+      if (r.z > 1.0) above_lid.insert(key(r.z - 1.0));
+      if (std::abs(r.z + 0.5 * dp) < 1e-4 * dp) bottom_row.push_back(r.x);
+    }
+    const std::set<long> three = {500, 1500, 2500};  // (k + 1/2) dp, k = 0, 1, 2
+    EXPECT_EQ(beyond_end, three);
+    EXPECT_EQ(behind_start, three);
+    EXPECT_EQ(below_bottom, three);
+    EXPECT_TRUE(above_lid.empty());  // the tank is open (no top="closed")
+    std::sort(bottom_row.begin(), bottom_row.end());
+    ASSERT_FALSE(bottom_row.empty());
+    EXPECT_NEAR(bottom_row.front(), -0.5 - 2.5 * dp, 1e-4 * dp);
+    EXPECT_NEAR(bottom_row.back(), 15.5 + 2.5 * dp, 1e-4 * dp);
+    double widest = 0;
+    for (std::size_t i = 1; i < bottom_row.size(); ++i) widest = std::max(widest, bottom_row[i] - bottom_row[i - 1]);
+    const double m = std::round(16.0 / dp);
+    EXPECT_LE(widest, dp * (1 + 0.5 / m) + 1e-4 * dp);  // float positions: 1e-4 dp slack
+    // the estimate used by the memory check counts what is made
+    EXPECT_EQ(estimate_particle_count(sim.spec(), dp) >= double(p.size()), true);
+  }
 }
 
 }  // namespace
