@@ -69,6 +69,40 @@ def test_an_hdp_study_is_reported_at_equal_dp_and_never_as_a_refinement(tmp_path
     assert "| ncp | 0.015 | 1.5 | " not in text.split("at the same dp and h/dp")[1]
 
 
+
+def test_a_marked_section_is_replaced_and_the_prose_around_it_kept(tmp_path):
+    d, runs = study2_batch(tmp_path)
+    page = tmp_path / "page.md"
+    page.write_text("# My page\n\nProse before.\n\n<!-- report:s2 begin -->\nold table\n<!-- report:s2 end -->\n\n"
+                    "Prose after.\n")
+    for _ in range(2):  # a second regeneration leaves the same page (nothing is appended or duplicated)
+        assert report.main([d, "-o", str(page), "--section", "s2"]) == 0
+        text = page.read_text()
+        assert text.startswith("# My page\n\nProse before.\n") and text.endswith("\nProse after.\n")
+        assert "old table" not in text and text.count("<!-- report:s2 begin -->") == 1
+        assert text.count("Effect of h/dp at the same dp") == 1 and "ncp_dp0.015_hdp1.5" in text
+        assert "# Accuracy against cost" not in text  # the page keeps its own title
+    assert (tmp_path / "img" / "accuracy_cost_s2_0.png").exists() or "![" not in text
+    # A page without the markers gets the section appended, with them.
+    other = tmp_path / "other.md"
+    other.write_text("# Other\n")
+    assert report.main([d, "-o", str(other), "--section", "new"]) == 0
+    text = other.read_text()
+    assert text.startswith("# Other\n\n<!-- report:new begin -->\n") and text.endswith("<!-- report:new end -->\n")
+
+
+def test_broken_section_markers_and_a_missing_page_are_refused(tmp_path, capsys):
+    d, _ = study2_batch(tmp_path)
+    page = tmp_path / "page.md"
+    body = "# P\n\n<!-- report:s2 end -->\n<!-- report:s2 begin -->\n"
+    page.write_text(body)
+    assert report.main([d, "-o", str(page), "--section", "s2"]) == 2
+    assert page.read_text() == body  # left as it was
+    assert f"{page}:3: section 's2'" in capsys.readouterr().err
+    assert report.main([d, "-o", str(tmp_path / "none.md"), "--section", "s2"]) == 2
+    assert "cannot read the page" in capsys.readouterr().err
+    assert report.main([d, "-o", str(page), "--section", "a b"]) == 2
+
 def test_results_keep_the_finished_runs_of_earlier_commands(tmp_path):
     case = os.path.join(ROOT, "cases", "PistonWaves.xml")
     for name, status in (("a_dp0.015_hdp2", "finished"), ("b_dp0.015_hdp1.3", "running")):
