@@ -107,8 +107,42 @@ TEST(Generate, TankWallsHaveEveryLayerAtBothEnds) {
     const double m = std::round(16.0 / dp);
     EXPECT_LE(widest, dp * (1 + 0.5 / m) + 1e-4 * dp);  // float positions: 1e-4 dp slack
     // the estimate used by the memory check counts what is made
-    EXPECT_EQ(estimate_particle_count(sim.spec(), dp) >= double(p.size()), true);
+    EXPECT_GE(estimate_particle_count(sim.spec(), dp), double(p.size()));
   }
+}
+
+// A closed 3D tank none of whose sides is a whole number of dp (0.33 x 0.25 x 0.21 m at dp 0.04: 8.25, 6.25,
+// 5.25 dp): two layers at (k + 1/2) dp outside each of its six faces, the lid included, and exactly the count
+// the memory check's estimate gives (nothing else in the case, so no site is shared).
+TEST(Generate, ClosedTankHasItsLayersOnEverySide) {
+  const std::string xml =
+      "<case name=\"box\" dim=\"3\"><parameters><parameter key=\"dp\" value=\"0.04\"/>"
+      "<parameter key=\"hdp\" value=\"1.5\"/><parameter key=\"Visco\" value=\"0.01\"/>"
+      "<parameter key=\"TimeMax\" value=\"1\"/><parameter key=\"TimeOut\" value=\"0.1\"/></parameters><geometry>"
+      "<domain min=\"-0.2 -0.2 -0.2\" max=\"0.6 0.5 0.5\"/>"
+      "<tank min=\"0 0 0\" max=\"0.33 0.25 0.21\" layers=\"2\" top=\"closed\"/>"
+      "<fluid min=\"0 0 0\" max=\"0.33 0.25 0.1\"/></geometry></case>";
+  Simulation sim(load_case_from_string(xml, "box.xml"));
+  const Particles& p = sim.initial_particles();
+  const double dp = 0.04, lo[3] = {0, 0, 0}, hi[3] = {0.33, 0.25, 0.21};
+  std::set<long> outside[3][2];  // per axis, below min and above max: distances in units of dp/1000
+  std::size_t walls = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] != kFixedBound) continue;
+    ++walls;
+    const Vec3d r(p.pos[i]);
+    const double c[3] = {r.x, r.y, r.z};
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] < lo[a]) outside[a][0].insert(std::lround((lo[a] - c[a]) / dp * 1000));
+      if (c[a] > hi[a]) outside[a][1].insert(std::lround((c[a] - hi[a]) / dp * 1000));
+    }
+  }
+  const std::set<long> two = {500, 1500};
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) EXPECT_EQ(outside[a][side], two) << "axis " << a << " side " << side;
+  // round(L / dp) = 8, 6, 5 along the faces, plus 2 x 2 layers on each axis
+  EXPECT_EQ(walls, std::size_t(12 * 10 * 9 - 8 * 6 * 5));
+  EXPECT_EQ(estimate_particle_count(sim.spec(), dp) - double(p.count(kFluid)), double(walls));
 }
 
 }  // namespace
