@@ -71,18 +71,21 @@ WallShell shell_of(const TankSpec& t, double dp, int dim) {
 // wall has the same thickness and stands at the same distance from the face at both ends. Between the
 // faces, m = round(L / dp) points at (i + 1/2) L / m fill the face exactly (spacing dp when L is a
 // multiple of dp, within dp / 2m of it otherwise), so that a wall has no hole at a far corner.
-// `in_wall[i]` says whether coordinate i lies in a wall layer (outside the interior).
+// `in_wall[i]` says whether coordinate i lies in a wall layer (outside the interior); `upper` false leaves
+// out the layers above max (an open top).
+// Number of wall particles along a face of length L: round(L / dp), at least one.
+long face_count(double length, double dp) { return std::max(1L, long(std::lround(length / dp))); }
+
 struct WallAxis {
   std::vector<double> at;
   std::vector<bool> in_wall;
 };
 
-WallAxis wall_axis(double min, double max, double dp, int layers, bool lower, bool upper) {
+WallAxis wall_axis(double min, double max, double dp, int layers, bool upper) {
   WallAxis a;
   const auto add = [&](double x, bool wall) { a.at.push_back(x); a.in_wall.push_back(wall); };
-  if (lower)
-    for (int k = layers - 1; k >= 0; --k) add(min - (k + 0.5) * dp, true);
-  const long m = std::max(1L, long(std::lround((max - min) / dp)));
+  for (int k = layers - 1; k >= 0; --k) add(min - (k + 0.5) * dp, true);
+  const long m = face_count(max - min, dp);
   const double s = (max - min) / double(m);
   for (long i = 0; i < m; ++i) add(min + (i + 0.5) * s, false);
   if (upper)
@@ -95,9 +98,9 @@ WallAxis wall_axis(double min, double max, double dp, int layers, bool lower, bo
 template <class F>
 void for_each_wall_point(const TankSpec& t, double dp, int dim, F f) {
   const BoxSpec& b = t.interior;
-  const WallAxis x = wall_axis(b.min.x, b.max.x, dp, t.layers, true, true);
-  const WallAxis y = dim == 2 ? WallAxis{{0.0}, {false}} : wall_axis(b.min.y, b.max.y, dp, t.layers, true, true);
-  const WallAxis z = wall_axis(b.min.z, b.max.z, dp, t.layers, true, t.closed_top);
+  const WallAxis x = wall_axis(b.min.x, b.max.x, dp, t.layers, true);
+  const WallAxis y = dim == 2 ? WallAxis{{0.0}, {false}} : wall_axis(b.min.y, b.max.y, dp, t.layers, true);
+  const WallAxis z = wall_axis(b.min.z, b.max.z, dp, t.layers, t.closed_top);  // an open top has no lid
   for (std::size_t k = 0; k < z.at.size(); ++k)
     for (std::size_t j = 0; j < y.at.size(); ++j)
       for (std::size_t i = 0; i < x.at.size(); ++i)
@@ -227,7 +230,7 @@ double estimate_particle_count(const CaseSpec& spec, double dp) {
   for (const auto& s : spec.geometry.slopes) n += s.layers * norm(s.to - s.from) / dp;
   for (const auto& t : spec.geometry.tanks) {  // the count of for_each_wall_point
     const Vec3d s = t.interior.max - t.interior.min;
-    const auto faces = [&](double length) { return double(std::max(1L, long(std::lround(length / dp)))); };
+    const auto faces = [&](double length) { return double(face_count(length, dp)); };
     const double x = faces(s.x), y = dim == 2 ? 1.0 : faces(s.y), z = faces(s.z), w = 2.0 * t.layers;
     n += (x + w) * (dim == 2 ? 1.0 : y + w) * (z + (t.closed_top ? w : w / 2)) - x * y * z;
   }
