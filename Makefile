@@ -7,7 +7,7 @@ CMAKE_FLAGS ?=
 RUN_DIR ?= runs/PistonWaves
 RUN_TIME ?= 16
 
-.PHONY: setup configure build run run-dambreak test test-all bench docs clean
+.PHONY: setup configure build build-shoal run run-dambreak test test-all bench docs clean
 
 setup:
 	@tools/setup.sh
@@ -20,19 +20,41 @@ configure: setup $(BUILD)/CMakeCache.txt
 build: configure
 	$(CMAKE) --build $(BUILD) -j $(JOBS)
 
+# Only the solver (not the tests, benchmarks or the CUDA backend's test programs): what `make run` needs.
+build-shoal: configure
+	$(CMAKE) --build $(BUILD) -j $(JOBS) --target shoal
+
+# A run directory that already holds a run goes on from its checkpoint (--restart: a finished run is not
+# run again, a longer RUN_TIME runs it further); FRESH=1 starts again from t = 0 (--force replaces it).
+RUN_MODE = $$(if [ -f $(1)/checkpoint.bin ] && [ -z "$(FRESH)" ]; then \
+             echo "make: $(1) holds an earlier run: going on from its checkpoint (FRESH=1 starts again)" >&2; \
+             echo --restart; else echo --force; fi)
+
 # The main job: piston waves at dp = 0.03 (H/dp = 5) for 16 s (about 6 minutes on 2 cores), then the
 # gauges against second-order Stokes theory.
-run: build
-	$(BUILD)/shoal run cases/PistonWaves.xml -o $(RUN_DIR) --set TimeMax=$(RUN_TIME)
+run: build-shoal
+	$(BUILD)/shoal run cases/PistonWaves.xml -o $(RUN_DIR) --set TimeMax=$(RUN_TIME) $(call RUN_MODE,$(RUN_DIR))
 	.venv/bin/python3 tools/waves.py $(RUN_DIR) --plot $(RUN_DIR)/waves.png
 
-run-dambreak: build
-	$(BUILD)/shoal run cases/DamBreak2D.xml -o runs/DamBreak2D
+run-dambreak: build-shoal
+	$(BUILD)/shoal run cases/DamBreak2D.xml -o runs/DamBreak2D $(call RUN_MODE,runs/DamBreak2D)
 	.venv/bin/python3 tools/dambreak_front.py runs/DamBreak2D --plot runs/DamBreak2D/front.png
 
-# Everything but the `slow` and `cuda` labels (what CI runs).
-test: build
-	cd $(BUILD) && OMP_NUM_THREADS=2 ../$(CTEST) --output-on-failure -LE "slow|cuda" -j 1
+# Everything but the `slow` and `cuda` labels (what CI runs): at most 30 minutes on 2 cores, build included. It
+# prints its own duration and writes the time of every test to $(BUILD)/ci-times.md (docs/ci-times.md is a copy
+# from a CI-sized machine).
+test:
+	@start=$$(date +%s); \
+	$(MAKE) --no-print-directory build || exit 1; \
+	built=$$(date +%s); \
+	{ cd $(BUILD) && OMP_NUM_THREADS=2 ../$(CTEST) --output-on-failure -LE "slow|cuda" -j 1 2>&1; \
+	  echo "ctest exit $$?"; } | tee $(BUILD)/ctest-output.txt; \
+	rc=$$(tail -1 $(BUILD)/ctest-output.txt | awk '/^ctest exit/ {print $$3}'); \
+	end=$$(date +%s); \
+	.venv/bin/python3 tools/ci_times.py $(BUILD)/ctest-output.txt --build-dir $(BUILD) --ctest $(CTEST) \
+	  --source "the last make test" -o $(BUILD)/ci-times.md || true; \
+	echo "make test: $$((end - start)) s in all (build $$((built - start)) s, tests $$((end - built)) s); budget 1800 s"; \
+	exit $${rc:-1}
 
 test-all: build
 	cd $(BUILD) && ../$(CTEST) --output-on-failure

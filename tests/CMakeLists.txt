@@ -8,7 +8,7 @@ function(shoal_test_executable name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${SHOAL_WARNINGS})
   target_compile_definitions(${name} PRIVATE SHOAL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                             SHOAL_VALIDATION_DIR="${CMAKE_SOURCE_DIR}/../shared/validation"
+                             SHOAL_VALIDATION_DIR="${CMAKE_SOURCE_DIR}/tests/data/validation"
                              SHOAL_BINARY="$<TARGET_FILE:shoal>")
   add_dependencies(${name} shoal)
 endfunction()

@@ -19,7 +19,7 @@ def main():
     shoal, case, out = sys.argv[1:4]
     png = sys.argv[sys.argv.index("--png") + 1] if "--png" in sys.argv else os.path.join(out, "render.png")
     extra = sys.argv[sys.argv.index("--set") + 1:] if "--set" in sys.argv else ["TimeMax=0.1", "TimeOut=0.05"]
-    cmd = [shoal, "run", case, "-o", out, "--quiet"]
+    cmd = [shoal, "run", case, "-o", out, "--quiet", "--force"]
     for s in extra:
         cmd += ["--set", s]
     subprocess.run(cmd, check=True)

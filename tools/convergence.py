@@ -151,8 +151,7 @@ def dam_break_metrics(run_dir, shift=0.2):
     import dambreak_front as dbf
     info = so.run_info(run_dir)
     dp = info["constants"]["dp"]
-    ref = so.load_reference_csv(os.path.join(so.shared_dir(), "validation",
-                                             "dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv"))
+    ref = so.reference("dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv")
     T_ref, Z_ref = ref["T_t_sqrt_2g_over_a"], ref["Z_xfront_over_a"]
     d = []
     for t, path in so.frames(run_dir):
@@ -169,7 +168,7 @@ def dam_break_metrics(run_dir, shift=0.2):
 
 def taylor_green_metrics(run_dir, case_path):
     """Kinetic-energy decay error at the last output against exp(-16 pi^2 nu t / L^2) (U = L = 1 field of the
-    case's fluid box; ../shared/validation/theory/taylor_green_vortex.md) and the velocity L2 error against
+    case's fluid box; tests/data/validation/theory/taylor_green_vortex.md) and the velocity L2 error against
     the analytical field u = -U e^{bt} cos(kx) sin(kz), w = U e^{bt} sin(kx) cos(kz), b = -8 pi^2 nu / L^2."""
     import xml.etree.ElementTree as ET
     fluid = ET.parse(case_path).getroot().find("geometry/fluid")
@@ -282,8 +281,9 @@ def main(argv=None):
             cmd += ["--set", f"{k}={v}"]
         for s in args.set:
             cmd += ["--set", s]
-        if resumable(run_dir):
-            cmd.append("--restart")
+        # A run with a checkpoint goes on from it; anything else in its directory (a run that failed before its
+        # first checkpoint) is replaced.
+        cmd.append("--restart" if resumable(run_dir) else "--force")
         return cmd
 
     todo = [(c, os.path.join(args.out, run_name(*c))) for c in combos]

@@ -48,8 +48,7 @@ def main():
     info = so.run_info(args.run_dir)
     dp = info["constants"]["dp"]
     g, a = 9.81, 1.0
-    ref = so.load_reference_csv(os.path.join(so.shared_dir(), "validation",
-                                             "dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv"))
+    ref = so.reference("dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv")
     T_ref, Z_ref = ref["T_t_sqrt_2g_over_a"], ref["Z_xfront_over_a"]
     rows = []
     for t, path in so.frames(args.run_dir):
@@ -86,4 +85,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(so.run_tool(main))

@@ -31,7 +31,7 @@ def run_info(run_dir):
 
 
 def load_reference_csv(path):
-    """A ../shared/validation CSV: '#' comment lines, one header row, then numbers."""
+    """A reference CSV (tests/data/validation): '#' comment lines, one header row, then numbers."""
     with open(path) as f:
         lines = [l for l in f if not l.startswith("#") and l.strip()]
     header = lines[0].strip().split(",")
@@ -39,6 +39,28 @@ def load_reference_csv(path):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
-def shared_dir():
+def validation_dir():
+    """The reference data kept in the project (tests/data/validation; its README names each file's origin)."""
     here = os.path.dirname(os.path.abspath(__file__))
-    return os.path.normpath(os.path.join(here, "..", "..", "shared"))
+    return os.path.normpath(os.path.join(here, "..", "tests", "data", "validation"))
+
+
+def reference(name):
+    """A reference CSV of tests/data/validation by file name; exits with one clear line when it is missing."""
+    path = os.path.join(validation_dir(), name)
+    try:
+        return load_reference_csv(path)
+    except OSError as e:
+        raise SystemExit(f"error: cannot read the reference {path}: {e.strerror} "
+                         "(it ships with the repository: restore it with git checkout)")
+
+
+def run_tool(main):
+    """Runs a tool's main(): a missing or unreadable file ends it with one line naming the file, not a traceback."""
+    try:
+        return main()
+    except OSError as e:
+        name = e.filename or "a file"
+        raise SystemExit(f"error: {name}: {e.strerror or e} (is it a Shoal run directory, and did the run write it?)")
+    except KeyError as e:
+        raise SystemExit(f"error: an input lacks the field {e} (is it a Shoal run directory of this version?)")

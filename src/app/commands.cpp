@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "case/loader.hpp"
@@ -19,7 +22,7 @@ namespace {
 struct CommandLine {
   std::string command, case_file, out_dir;
   std::vector<std::pair<std::string, std::string>> overrides;
-  bool quiet = false, markdown = false, restart = false;
+  bool quiet = false, markdown = false, restart = false, force = false;
   long max_steps = -1;
 };
 
@@ -43,6 +46,7 @@ CommandLine parse(const std::vector<std::string>& args) {
     else if (a == "--quiet" || a == "-q") cl.quiet = true;
     else if (a == "--markdown") cl.markdown = true;
     else if (a == "--restart") cl.restart = true;
+    else if (a == "--force") cl.force = true;
     else if (a == "--max-steps") {
       const std::string v = value();
       char* end = nullptr;
@@ -107,6 +111,49 @@ int check(const CommandLine& cl) {
   return 0;
 }
 
+// The files a run writes into its directory (and nothing else there is touched).
+const char* const kRunFiles[] = {"particles.xdmf", "particles", "gauges", "run.json", "log.txt", "progress.txt",
+                                 "diagnostics.csv", "excluded.csv", "checkpoint.bin", "checkpoint.bin.tmp"};
+
+// The status an earlier run left in DIR/run.json ("" when DIR holds no run; "unreadable" for a broken file).
+std::string earlier_run_status(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  bool any = false;
+  for (const char* f : kRunFiles) any = any || fs::exists(fs::path(dir) / f, ec);
+  if (!any) return "";
+  std::ifstream in(fs::path(dir) / "run.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t key = text.find("\"status\"");
+  const std::size_t open = key == std::string::npos ? key : text.find('"', text.find(':', key));
+  const std::size_t close = open == std::string::npos ? open : text.find('"', open + 1);
+  return close == std::string::npos ? "unreadable" : text.substr(open + 1, close - open - 1);
+}
+
+// A directory that already holds a run is never overwritten by accident: --restart goes on from its
+// checkpoint, --force replaces it (its old frames, gauges and checkpoint removed first, so nothing stale stays).
+// Returns how the earlier run ended ("killed" when its run.json still said "running"), "" when there was none.
+std::string prepare_run_directory(const CommandLine& cl, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::string earlier = earlier_run_status(dir);
+  if (earlier == "running") earlier = "killed";  // nothing ran to its end to say otherwise
+  if (!earlier.empty() && !cl.restart && !cl.force)
+    throw CaseError(dir, 0, "output directory",
+                    "holds an earlier run (" + earlier + ")",
+                    "add --restart to go on from its checkpoint, --force to replace it, or -o another directory");
+  if (cl.force && !cl.restart) {
+    for (const char* f : kRunFiles) {
+      std::error_code ec;
+      fs::remove_all(fs::path(dir) / f, ec);
+      if (ec) throw CaseError(dir, 0, "--force", "cannot remove " + std::string(f) + ": " + ec.message());
+    }
+  }
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw CaseError(dir, 0, "output directory", "is a file, not a directory", "give -o a directory");
+  make_directories(dir);
+  return earlier;
+}
+
 int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
   Simulation sim(load_case(cl.case_file, cl.overrides));
   RunOptions opt;
@@ -115,7 +162,7 @@ int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
   opt.max_steps = cl.max_steps;
   opt.stop = stop;
   opt.restart = cl.restart;
-  make_directories(opt.out_dir);
+  opt.earlier_run = prepare_run_directory(cl, opt.out_dir);
   const RunSummary s = sim.run(opt);
   if (!cl.quiet) std::cerr << "output in " << opt.out_dir << "/ (particles.xdmf, run.json, log.txt)\n";
   return s.exit_code;
@@ -126,9 +173,10 @@ int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
 std::string usage() {
   return "usage: shoal run CASE.xml [-o DIR] [--set key=value]... [--threads N] [--backend cpu|cuda] [--gpu N] [--quiet] [--max-steps N]\n"
          "                 [--restart]   (go on from DIR/checkpoint.bin; --set TimeMax=T runs it further)\n"
+         "                 [--force]     (replace an earlier run in DIR: its frames, gauges and checkpoint go first)\n"
          "       shoal check CASE.xml [--set key=value]...\n"
          "       shoal params [--markdown]\n"
-         "       shoal version\n"
+         "       shoal version   (or --version)\n"
          "exit codes: 0 finished, 1 the physics failed, 2 bad input or usage, 3 interrupted\n";
 }
 
@@ -138,7 +186,7 @@ int run_command_line(const std::vector<std::string>& args, const volatile std::s
     return 0;
   }
   const CommandLine cl = parse(args);
-  if (cl.command == "version") {
+  if (cl.command == "version" || cl.command == "--version" || cl.command == "-V") {
     std::cout << "shoal " << shoal_version() << " (" << shoal_git_commit() << ")\n";
     return 0;
   }

@@ -10,21 +10,29 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "shoal/core/error.hpp"
+
 namespace shoal {
+
+void fail_output(const std::string& tmp, const std::string& message) {
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);  // a partial file never stays beside the complete ones
+  throw OutputError(message);
+}
 
 void commit_file(const std::string& tmp, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+    fail_output(tmp, "cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+    if (!out) fail_output(tmp, "cannot write " + tmp + ": " + std::strerror(errno));
     out << content;
-    out.flush();
-    if (!out) throw std::runtime_error("error writing " + tmp + " (disk full?)");
+    out.close();
+    if (!out) fail_output(tmp, "error writing " + tmp + " (disk full or file-size limit?)");
   }
   commit_file(tmp, path);
 }

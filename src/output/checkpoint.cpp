@@ -122,7 +122,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) { write_chec
 void write_checkpoint(const std::string& path, const Checkpoint& c, const Particles& particles) {
   const std::string tmp = path + ".tmp";
   std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  if (!out) fail_output(tmp, "cannot write " + tmp + ": " + std::strerror(errno));
   Writer w(out);
   for (char ch : kMagic) w.pod(ch);
   w.pod(kVersion);
@@ -136,7 +136,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Partic
   for (const auto& kv : c.params) { w.text(kv.first); w.text(kv.second); }
   particle_fields(w, particles);
   out.close();
-  if (!out) throw std::runtime_error("error writing " + tmp + " (disk full?)");
+  if (!out) fail_output(tmp, "error writing " + tmp + " (disk full or file-size limit?)");
   commit_file(tmp, path);
 }
 

@@ -22,10 +22,14 @@ void write_dataset(hid_t file, const char* name, hid_t type, const void* data, h
   const hsize_t dims[2] = {n, cols};
   const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
   const hid_t set = H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  if (n > 0) check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("write ") + name);
-  H5Dclose(set);
+  if (set < 0) {
+    H5Sclose(space);
+    throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+  }
+  const herr_t written = n > 0 ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
+  const herr_t closed = H5Dclose(set);  // closing flushes: a full disk may fail here too
   H5Sclose(space);
+  check(written < 0 ? written : closed, std::string("write ") + name);
 }
 
 void write_attribute(hid_t file, const char* name, hid_t type, const void* value) {
@@ -50,6 +54,19 @@ std::vector<T> read_dataset(hid_t file, const char* name, hid_t type, std::size_
   return v;
 }
 
+// Once per process, before the first HDF5 call: Shoal reports HDF5's failures in its own words (HDF5's error
+// stack would fill stderr), and the library does not close files at exit. Every file Shoal opens is closed where
+// it is used; a file whose close failed (a full disk) would otherwise be closed again by HDF5 1.10's exit
+// handler, which crashes on it.
+void prepare_hdf5() {
+  static const bool once = [] {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)once;
+}
+
 std::string step_name(int index) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "step_%04d.h5", index);
@@ -59,6 +76,7 @@ std::string step_name(int index) {
 }  // namespace
 
 ParticleWriter::ParticleWriter(std::string run_dir) : dir_(std::move(run_dir)) {
+  prepare_hdf5();
   make_directories(dir_ + "/particles");
 }
 
@@ -74,22 +92,27 @@ void ParticleWriter::write(const Particles& p, const Constants& c, double time, 
   std::iota(connectivity.begin(), connectivity.end(), 0u);
 
   const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error("cannot create " + tmp);
-  write_attribute(file, "time", H5T_NATIVE_DOUBLE, &time);
-  write_attribute(file, "step", H5T_NATIVE_LONG, &step);
-  write_dataset(file, "position", H5T_NATIVE_DOUBLE, p.pos.data(), n, 3);
-  write_dataset(file, "velocity", H5T_NATIVE_FLOAT, p.vel.data(), n, 3);
-  write_dataset(file, "density", H5T_NATIVE_FLOAT, p.rho.data(), n, 1);
-  write_dataset(file, "pressure", H5T_NATIVE_FLOAT, pressure.data(), n, 1);
-  write_dataset(file, "type", H5T_NATIVE_UINT8, p.type.data(), n, 1);
-  write_dataset(file, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
-  write_dataset(file, "connectivity", H5T_NATIVE_UINT32, connectivity.data(), n, 1);
+  if (file < 0) fail_output(tmp, "cannot create " + tmp);
   const bool surface = p.surface_type.size() == n && p.surface_normal.size() == n;
-  if (surface) {
-    write_dataset(file, "surface_type", H5T_NATIVE_UINT8, p.surface_type.data(), n, 1);
-    write_dataset(file, "surface_normal", H5T_NATIVE_FLOAT, p.surface_normal.data(), n, 3);
+  try {
+    write_attribute(file, "time", H5T_NATIVE_DOUBLE, &time);
+    write_attribute(file, "step", H5T_NATIVE_LONG, &step);
+    write_dataset(file, "position", H5T_NATIVE_DOUBLE, p.pos.data(), n, 3);
+    write_dataset(file, "velocity", H5T_NATIVE_FLOAT, p.vel.data(), n, 3);
+    write_dataset(file, "density", H5T_NATIVE_FLOAT, p.rho.data(), n, 1);
+    write_dataset(file, "pressure", H5T_NATIVE_FLOAT, pressure.data(), n, 1);
+    write_dataset(file, "type", H5T_NATIVE_UINT8, p.type.data(), n, 1);
+    write_dataset(file, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
+    write_dataset(file, "connectivity", H5T_NATIVE_UINT32, connectivity.data(), n, 1);
+    if (surface) {
+      write_dataset(file, "surface_type", H5T_NATIVE_UINT8, p.surface_type.data(), n, 1);
+      write_dataset(file, "surface_normal", H5T_NATIVE_FLOAT, p.surface_normal.data(), n, 3);
+    }
+  } catch (const std::runtime_error& e) {
+    H5Fclose(file);
+    fail_output(tmp, std::string(e.what()) + " in " + tmp + " (disk full or file-size limit?)");
   }
-  check(H5Fclose(file), "close " + tmp);
+  if (H5Fclose(file) < 0) fail_output(tmp, "cannot finish " + tmp + " (disk full or file-size limit?)");
   commit_file(tmp, path);
   frames_.push_back({rel, time, std::size_t(n), surface});
   write_xdmf();
@@ -140,6 +163,7 @@ void ParticleWriter::write_xdmf() const {
 }
 
 ParticleFrame read_particle_frame(const std::string& path) {
+  prepare_hdf5();
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("cannot open " + path);
   ParticleFrame f;

@@ -48,7 +48,7 @@ void write_run_json(const std::string& path, const Simulation& sim, const RunSum
       .set("name", sim.spec().name).set("backend", sim.backend_name()).set("status", s.status)
       .set("exit_code", s.exit_code).set("message", s.message).set("constants", constants)
       .set("formulation", formulation).set("parameters", parameters).set("counts", counts).set("timing", timing)
-      .set("diagnostics", diagnostics);
+      .set("diagnostics", diagnostics).set("earlier_run", s.earlier_run);
   write_file_atomic(path, root.dump() + "\n");
 }
 

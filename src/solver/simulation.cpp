@@ -141,6 +141,10 @@ RunSummary Simulation::run(const RunOptions& opt) {
   log.line("shoal " + std::string(shoal_version()) + ": " + spec_.file + " (" + std::to_string(s.particles_initial) +
            " particles, " + std::to_string(s.fluid_initial) + " fluid)");
   log.line("backend: " + backend_->name());
+  s.earlier_run = opt.earlier_run;
+  if (!opt.earlier_run.empty())
+    log.line("the earlier run in " + opt.out_dir + " ended " + opt.earlier_run +
+             (opt.restart ? "; going on from its checkpoint" : "; replaced (--force)"));
   if (opt.restart) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "restart %d from %s: t = %.6f s, step %ld, %zu particles", s.restarts,
@@ -231,14 +235,15 @@ RunSummary Simulation::run(const RunOptions& opt) {
   };
 
   auto last_progress = start;
+  bool output_failed = false;
   move_bodies(t);
-  if (!opt.restart) {
-    write_outputs(0, 0);
-    sample_gauges(0);
-  } else {
-    s.outputs = writer->frames();
-  }
   try {
+    if (!opt.restart) {
+      write_outputs(0, 0);
+      sample_gauges(0);
+    } else {
+      s.outputs = writer->frames();
+    }
     while (t < rs.time_max * (1 - 1e-12)) {
       if (opt.max_steps >= 0 && step >= opt.max_steps) break;
       if (opt.stop && *opt.stop) { s.status = "interrupted"; s.exit_code = 3; s.message = "interrupted by signal"; break; }
@@ -292,14 +297,15 @@ RunSummary Simulation::run(const RunOptions& opt) {
         write_outputs(t, step);
       }
       const auto now = clock::now();
-      if (std::chrono::duration<double>(now - last_progress).count() >= opt.progress_every_s) {
+      // A line after the first step (a slow 3D run shows its rate and ETA at once), then every progress_every_s.
+      if (step == step_begin + 1 || std::chrono::duration<double>(now - last_progress).count() >= opt.progress_every_s) {
         last_progress = now;
         const double wall = std::chrono::duration<double>(now - start).count();  // since this start or restart
         const double eta = t > t_begin ? wall * (rs.time_max - t) / (t - t_begin) : 0;
+        const double rate = wall > 0 ? (step - step_begin) / wall : 0;
         char buf[200];
-        std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s   step %ld   %.0f steps/s   %zu particles   dt %.2e s   ETA %s",
-                      t, rs.time_max, step, (step - step_begin) / wall, backend_->size(), dt,
-                      format_duration(eta).c_str());
+        std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s   step %ld   %.*f steps/s   %zu particles   dt %.2e s   ETA %s",
+                      t, rs.time_max, step, rate < 10 ? 1 : 0, rate, backend_->size(), dt, format_duration(eta).c_str());
         log.progress(buf, tty);
       }
     }
@@ -310,6 +316,15 @@ RunSummary Simulation::run(const RunOptions& opt) {
     s.message = e.what();
     if (tty && !opt.quiet) std::fputs("\n", stderr);
     log.line(std::string("error: ") + e.what());
+  } catch (const OutputError& e) {
+    // Disk full or a file-size limit: the last complete frame and checkpoint stay as they were; nothing more is
+    // written but an attempt at run.json that says so.
+    s.status = "failed";
+    s.exit_code = 1;
+    s.message = std::string("output failed: ") + e.what();
+    output_failed = true;
+    if (tty && !opt.quiet) std::fputs("\n", stderr);
+    log.line("error: " + s.message);
   }
   s.steps = step;
   s.time = t;
@@ -318,8 +333,12 @@ RunSummary Simulation::run(const RunOptions& opt) {
   s.particles_final = current_.size();
   s.fluid_final = current_.count(kFluid);
   if (!std::isfinite(s.dt_min)) s.dt_min = 0;
-  if ((files || opt.output_without_files) && last_written != step) record_diagnostics(t, step);
-  if (files) {
+  if (output_failed) {
+    try { write_run_json(opt.out_dir + "/run.json", *this, s); } catch (const std::exception&) {}
+  } else if ((files || opt.output_without_files) && last_written != step) {
+    record_diagnostics(t, step);
+  }
+  if (files && !output_failed) {
     if (s.status != "failed" && last_written != step) writer->write(current_, c, t, step);
     if (s.status == "failed" && last_written != step) {
       writer->write(current_, c, t, step);

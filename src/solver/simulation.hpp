@@ -26,6 +26,9 @@ struct RunOptions {
   // Go on from out_dir/checkpoint.bin (output/checkpoint.hpp) instead of t = 0: the run's files keep what
   // was written up to the checkpoint and grow from there.
   bool restart = false;
+  // How an earlier run in out_dir ended ("finished", "failed", "interrupted", or "killed" when its run.json still
+  // said "running"); empty when there was none. Logged and kept in run.json.
+  std::string earlier_run;
 };
 
 struct RunSummary {
@@ -41,6 +44,7 @@ struct RunSummary {
   int outputs = 0;
   int restarts = 0;            // how many times this run was restarted from a checkpoint
   double restart_time = 0;     // the simulated time of the last restart
+  std::string earlier_run;     // RunOptions::earlier_run
   DiagnosticsSummary diagnostics;  // worst invariants over the output steps (diagnostics.csv)
   double particle_steps_per_s() const { return wall_s > 0 ? double(particles_initial) * steps / wall_s : 0; }
 };

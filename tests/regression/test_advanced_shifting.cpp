@@ -1,6 +1,6 @@
 // Advanced shifting (Shifting=4) in still water, shipped case cases/StillWater2D.xml at dp = 0.02 for 10 s
 // (the test). Reference: the water volume is a conserved quantity, and at rest the free surface must
-// stay where it started (hydrostatic tank, ../shared/validation/theory/hydrostatic_tank.md). Shifting that
+// stay where it started (hydrostatic tank, tests/data/validation/theory/hydrostatic_tank.md). Shifting that
 // pushed surface particles outwards (the failure advanced shifting exists to prevent) would raise the
 // measured surface and so the volume.
 // Volume: tank width x the mean free-surface elevation at five interior stations (the solver's elevation

@@ -1,6 +1,6 @@
 // 2D dam break against the Koshizuka & Oka (1996) surge-front data as shipped with DualSPHysics for this
 // very geometry (a = 1 m column, n^2 = 2, 4 m tank):
-//   ../shared/validation/dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv (Z = x/a against T = t sqrt(2g/a)).
+//   tests/data/validation/dambreak2d_surge_front_DualSPHysics_EXP_KO1996.csv (Z = x/a against T = t sqrt(2g/a)).
 // Tolerances (validation README): |dZ| <= 0.15 for T <= 3 is the working threshold, with the customary time
 // shift of the simulation for the experiment's gate-removal delay, dT = 0.2 (the README allows "up to
 // about 0.2"; Lethe uses 0.175). Unshifted, the front must lead by less than DualSPHysics 5.4 does on the

@@ -4,7 +4,7 @@
 // h/dp = 1.5 — below the h/dp = 2.0 of the seed's shifting study, the resolution the seed says the
 // non-conservative pressure makes usable — with advanced shifting + ALE terms + non-conservative pressure
 // (Symplectic, as advanced shifting requires), 14 s. Reference: second-order Stokes theory
-// (../shared/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing height at x = 6.5 m
+// (tests/data/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing height at x = 6.5 m
 // after the ramp and the arrival of the train (t >= 7.6 s) within 5 % of H = 0.15 m (the issue's figure; the
 // accuracy target of issue 7 at this resolution), the period within 2 %. docs/validation.md has the h/dp
 // = 2.0 / 1.5 / 1.3 table with and without the NC pressure; on an H100 this configuration (the default wall rule,

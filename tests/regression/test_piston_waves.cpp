@@ -1,6 +1,6 @@
 // cases/PistonWaves.xml (H = 0.15 m, T = 2 s, d = 0.66 m, second order) at its default dp = 0.03 (H/dp = 5)
 // for 14 s, checked two ways:
-//  1. Against theory (../shared/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing
+//  1. Against theory (tests/data/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing
 //     height at x = 6.5 m over the waves after the ramp and the arrival of the wave train (t >= 7.6 s)
 //     within 10 % of H. Why 10 %: at 5 particles per wave height WCSPH loses height to numerical
 //     dissipation (we measure -6.5 %; -7 % before tank walls were laid out from their faces, 2026-12-20; DualSPHysics

@@ -1,5 +1,5 @@
 // Still water in a tank, against the hydrostatic solution p = rho0 g (H - z)
-// (../shared/validation/theory/hydrostatic_tank.md; Adami, Hu & Adams 2012). Criteria from that note:
+// (tests/data/validation/theory/hydrostatic_tank.md; Adami, Hu & Adams 2012). Criteria from that note:
 // interior mean |p - rho0 g (H - z)| / (rho0 g H) < 2 % after settling (one support below the surface and
 // beside the walls excluded, where kernel truncation lowers p); velocities decay; no particle lost.
 // Velocity bound: max |u| < 2e-3 sqrt(gH) at the end. The note proposes 1e-3; at dp = 0.02, h/dp = 2 the

@@ -1,6 +1,6 @@
 // Taylor-Green vortex, Re = 100, shipped case cases/TaylorGreen2D.xml (periodic on x and z, 50 x 50
 // particles) to t = 1. Reference: the exact decay E/E0 = exp(-16 pi^2 nu t), read from
-// ../shared/validation/theory/taylor_green_decay_table.csv (Re = 100, t = 1: 0.206153).
+// tests/data/validation/theory/taylor_green_decay_table.csv (Re = 100, t = 1: 0.206153).
 //  - The shipped formulation (Lind shifting) decays within 2 % of theory at t = 1 (issue 6's figure; the
 //    measured error is +0.6 %, and at dp = 0.01 +1.9 %: the 2 % bound holds at both resolutions).
 //  - Shifting keeps the particle distribution regular and so the decay right: against the same run without

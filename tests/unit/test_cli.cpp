@@ -88,8 +88,10 @@ TEST(Cli, RestartWithoutACheckpointExitsTwo) {
   EXPECT_NE(r.err.find("no checkpoint to restart from"), std::string::npos) << r.err;
 }
 
-TEST(Cli, InterruptExitsThreeAndKeepsOutput) {
-  const fs::path out = temp_path("interrupt");
+// SIGINT (Ctrl-C), SIGTERM (kill, a batch system) and SIGHUP (a closed terminal or ssh session) all write the
+// state and exit 3.
+void interrupt_keeps_output(int signal_number, const std::string& name) {
+  const fs::path out = temp_path("interrupt_" + name);
   fs::remove_all(out);
   const std::string file = write_case("long.xml", kGood);
   const pid_t pid = fork();
@@ -102,7 +104,7 @@ TEST(Cli, InterruptExitsThreeAndKeepsOutput) {
   for (int i = 0; i < 100 && !fs::exists(out / "particles.xdmf"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  kill(pid, SIGINT);
+  kill(pid, signal_number);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
@@ -112,6 +114,61 @@ TEST(Cli, InterruptExitsThreeAndKeepsOutput) {
   EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos) << json;
   EXPECT_TRUE(fs::exists(out / "particles" / "step_0001.h5"));  // the state at the interruption
   EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));               // and what --restart goes on from
+}
+
+TEST(Cli, InterruptExitsThreeAndKeepsOutput) { interrupt_keeps_output(SIGINT, "int"); }
+TEST(Cli, HangupExitsThreeAndKeepsOutput) { interrupt_keeps_output(SIGHUP, "hup"); }
+
+TEST(Cli, VersionFlag) {
+  for (const char* flag : {"version", "--version", "-V"}) {
+    const Result r = shoal(flag);
+    EXPECT_EQ(r.code, 0) << flag << ": " << r.err;
+  }
+}
+
+// A second run into a directory that holds a run is refused, with both ways on in the message; --force
+// replaces it and leaves no frame of the earlier run behind; --restart goes on and says how the earlier ended.
+TEST(Cli, SecondRunIntoARunDirectoryNeedsRestartOrForce) {
+  const fs::path out = temp_path("again");
+  fs::remove_all(out);
+  const std::string file = write_case("again.xml", kGood);
+  const std::string run = "run " + file + " -o " + out.string() + " --quiet --set TimeOut=0.005";
+  ASSERT_EQ(shoal(run + " --set TimeMax=0.015").code, 0);
+  ASSERT_TRUE(fs::exists(out / "particles" / "step_0003.h5"));
+  const Result again = shoal(run + " --set TimeMax=0.005");
+  EXPECT_EQ(again.code, 2) << again.err;
+  EXPECT_NE(again.err.find("holds an earlier run (finished)"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--restart"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_TRUE(fs::exists(out / "particles" / "step_0003.h5"));  // refused: nothing touched
+  const Result forced = shoal(run + " --set TimeMax=0.005 --force");
+  EXPECT_EQ(forced.code, 0) << forced.err;
+  EXPECT_TRUE(fs::exists(out / "particles" / "step_0001.h5"));
+  EXPECT_FALSE(fs::exists(out / "particles" / "step_0002.h5"));  // no stale frame of the earlier run
+  EXPECT_FALSE(fs::exists(out / "particles" / "step_0003.h5"));
+  const Result further = shoal(run + " --set TimeMax=0.01 --restart");
+  EXPECT_EQ(further.code, 0) << further.err;
+  std::ifstream js(out / "run.json");
+  const std::string json((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"earlier_run\": \"finished\""), std::string::npos) << json;
+  EXPECT_TRUE(fs::exists(out / "particles" / "step_0002.h5"));
+}
+
+// A file-size limit below one frame (what a full disk does to the next write): exit 1, the message names the
+// file, and no partial file is left beside the complete ones.
+TEST(Cli, FullDiskExitsOneAndLeavesNoPartialFile) {
+  const fs::path out = temp_path("full");
+  fs::remove_all(out);
+  const std::string cmd = "ulimit -f 4 && " + std::string(SHOAL_BINARY) + " run " + write_case("full.xml", kGood) +
+                          " -o " + out.string() + " --set TimeMax=0.01 2>" + temp_path("full_err").string();
+  const int status = std::system(("sh -c '" + cmd + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  std::ifstream e(temp_path("full_err"));
+  const std::string err((std::istreambuf_iterator<char>(e)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("disk full"), std::string::npos) << err;
+  for (const auto& f : fs::recursive_directory_iterator(out))
+    EXPECT_NE(f.path().extension(), ".tmp") << f.path();
 }
 
 }  // namespace

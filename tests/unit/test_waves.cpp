@@ -1,5 +1,5 @@
 // Wavemaker, motions, damping and gauges. References: the worked table of the piston theory
-// (../shared/validation/theory/piston_wavemaker_table.csv, from the Biesel/Madsen formulas), calculus
+// (tests/data/validation/theory/piston_wavemaker_table.csv, from the Biesel/Madsen formulas), calculus
 // (velocity = d displacement/dt), the damping formula of the DualSPHysics reference §9.3, and exact
 // properties of the Shepard-normalised gauges.
 #include <gtest/gtest.h>

@@ -68,7 +68,7 @@ if [[ ${MPS:-0} == 1 ]]; then
   export CUDA_MPS_PIPE_DIRECTORY=/tmp/shoal-mps-$$/pipe CUDA_MPS_LOG_DIRECTORY=/tmp/shoal-mps-$$/log
   mkdir -p "$CUDA_MPS_PIPE_DIRECTORY" "$CUDA_MPS_LOG_DIRECTORY"
   if nvidia-cuda-mps-control -d && build-gpu/shoal run cases/TaylorGreen2D.xml --backend cuda --max-steps 20 \
-       --quiet -o "$batch/mps_probe" > "$batch/mps_probe.log" 2>&1; then
+       --quiet --force -o "$batch/mps_probe" > "$batch/mps_probe.log" 2>&1; then
     echo "gpu_batch: jobs run under MPS (probe passed)"
     mps_stop() { echo quit | nvidia-cuda-mps-control; }
   else

@@ -219,6 +219,7 @@ def test_a_run_killed_half_way_goes_on_from_its_checkpoint(tmp_path):
     assert convergence.main(args) == 0
     info = json.loads((run_dir / "run.json").read_text())
     assert info["status"] == "finished" and info["timing"]["restarts"] == 1
+    assert info["earlier_run"] == "killed"  # its run.json said "running": the run before was killed
     assert info["timing"]["simulated_time_s"] >= 0.05 and info["timing"]["steps"] > steps_before
     assert abs(info["timing"]["last_restart_time_s"] - 0.025) < 1e-3
 

@@ -32,4 +32,11 @@ class PhysicsError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An output could not be written (disk full, file-size limit, a directory that went away). Exit code 1: the
+// input was good, and the run's last complete frame and checkpoint stay on disk as they were.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace shoal

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <functional>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "backends/common/term_selection.hpp"
@@ -80,7 +81,11 @@ class CpuBackend final : public Backend {
   }
 
   std::string name() const override {
-    return "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads): " + forces_.description;
+    const char* policy = std::getenv("OMP_WAIT_POLICY");
+    const std::string wait = !policy ? "default wait policy"
+                             : std::getenv("SHOAL_WAIT_POLICY_SET") ? "passive wait, set by shoal"
+                                                                   : std::string("OMP_WAIT_POLICY=") + policy;
+    return "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads, " + wait + "): " + forces_.description;
   }
 
   void upload(const Particles& p) override {
