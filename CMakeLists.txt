@@ -92,6 +92,7 @@ if(SHOAL_CUDA)
   find_package(CUDAToolkit REQUIRED)
   set(SHOAL_BACKEND_SOURCES
     ${CMAKE_SOURCE_DIR}/src/backends/cuda/cuda_backend.cu
+    ${CMAKE_SOURCE_DIR}/src/backends/cuda/cuda_exec.cu
     ${CMAKE_SOURCE_DIR}/src/backends/cuda/kernels.cu
     ${CMAKE_SOURCE_DIR}/src/backends/cuda/gpu_cell_list.cu)
 else()
@@ -115,6 +116,8 @@ target_compile_options(shoal_core PUBLIC ${SHOAL_ARCH_OPTIONS})
 message(STATUS "Shoal: -march=native ${SHOAL_NATIVE}")
 
 if(SHOAL_CUDA)
+  # The particle backend's loops are __host__ __device__ lambdas launched as kernels.
+  target_compile_options(shoal_core PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--extended-lambda>)
   target_link_libraries(shoal_core PUBLIC CUDA::cudart)
   target_compile_definitions(shoal_core PUBLIC SHOAL_HAS_CUDA=1)
 endif()

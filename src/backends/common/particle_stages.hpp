@@ -88,4 +88,11 @@ SHOAL_HD inline bool finite_state(const Vec3d& q, const Vec3f& v, real rho) {
          std::isfinite(v.z) && std::isfinite(rho);
 }
 
+// The result of the scan for particles that cannot go on: the first index whose state is not finite (n if
+// none) and how many of the others leave the limits.
+struct InvalidScan {
+  std::uint32_t first_bad = 0;
+  std::uint32_t flagged = 0;
+};
+
 }  // namespace shoal::stage

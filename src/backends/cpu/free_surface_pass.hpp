@@ -14,13 +14,13 @@ struct SurfaceScratch {
   std::vector<std::uint8_t> type;
 };
 
+// classified and type hold the pass's intermediate results (kept by the caller so that no step allocates).
 template <class Kernel>
 void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const InteractionInput& in,
-                         std::vector<SurfaceState>& state, SurfaceScratch& scratch) {
+                         std::vector<SurfaceState>& classified, std::vector<std::uint8_t>& type,
+                         std::vector<SurfaceState>& state) {
   const long n = long(in.n);
   const NeighbourCells nc{cells.geometry(), cells.span(), cells.cell_begin().data()};
-  std::vector<SurfaceState>& classified = scratch.classified;
-  std::vector<std::uint8_t>& type = scratch.type;
   classified.resize(in.n);
   type.resize(in.n);
 #pragma omp parallel for schedule(dynamic, 256)
@@ -30,6 +30,12 @@ void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList
   state.resize(in.n);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long a = 0; a < n; ++a) state[a] = surface_smooth(w, p, nc, in, classified.data(), type.data(), std::uint32_t(a));
+}
+
+template <class Kernel>
+void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const InteractionInput& in,
+                         std::vector<SurfaceState>& state, SurfaceScratch& scratch) {
+  detect_free_surface(w, p, cells, in, scratch.classified, scratch.type, state);
 }
 
 }  // namespace shoal

@@ -40,6 +40,9 @@ class DeviceArray {
     size_ = capacity_ = 0;
   }
   void shrink(std::size_t n) { size_ = n < size_ ? n : size_; }
+  void fill_zero() {
+    if (size_) check(cudaMemset(data_, 0, size_ * sizeof(T)), "clear");
+  }
   void swap(DeviceArray& o) noexcept {
     std::swap(data_, o.data_);
     std::swap(size_, o.size_);
