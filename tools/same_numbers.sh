@@ -17,7 +17,19 @@ old=$(realpath "$old") new=$(realpath "$new")
 cd "$(dirname "$0")/.."
 out=${SAME_NUMBERS_DIR:-$(mktemp -d)}
 mkdir -p "$out"
-command -v h5diff > /dev/null || { echo "same_numbers: h5diff not found (Debian's hdf5-tools; make setup)" >&2; exit 2; }
+# Two frames are the same when every dataset and attribute holds the same bytes: h5diff at zero tolerance, or
+# h5py where h5diff is not installed (the GPU machine).
+same_frame() {
+  if command -v h5diff > /dev/null; then h5diff -q "$1" "$2" > /dev/null 2>&1; return; fi
+  python3 - "$1" "$2" << 'PY'
+import sys, h5py, numpy as np
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+same = sorted(a.keys()) == sorted(b.keys()) and dict(a.attrs) .keys() == dict(b.attrs).keys()
+same = same and all(np.asarray(a.attrs[k]).tobytes() == np.asarray(b.attrs[k]).tobytes() for k in a.attrs)
+same = same and all(a[k][()].tobytes() == b[k][()].tobytes() and a[k].dtype == b[k].dtype for k in a.keys())
+sys.exit(0 if same else 1)
+PY
+}
 
 cases=(
   "piston-verlet|cases/PistonWaves.xml|--max-steps 300 --set TimeOut=0.05"
@@ -48,7 +60,7 @@ for c in "${cases[@]}"; do
   for f in "$out/$name-old"/particles/step_*.h5; do
     [[ -f $f ]] || continue
     g="$out/$name-new/particles/$(basename "$f")"
-    if [[ ! -f $g ]] || ! h5diff -q "$f" "$g" > /dev/null 2>&1; then verdict="differs in $(basename "$f")"; break; fi
+    if [[ ! -f $g ]] || ! same_frame "$f" "$g"; then verdict="differs in $(basename "$f")"; break; fi
     frames=$((frames + 1))
   done
   [[ $(ls "$out/$name-new"/particles/step_*.h5 2> /dev/null | wc -l) == "$frames" ]] || [[ $verdict != same ]] ||
