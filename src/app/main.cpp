@@ -2,6 +2,7 @@
 // `shoal params [--markdown]`, `shoal version`. Exit codes: 0 ok, 1 physics failed, 2 bad input, 3 interrupted.
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -16,13 +17,40 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;  // the only global: a signal handler can reach nothing else
 void on_signal(int) { g_stop = 1; }
 
+// Other runnable threads on the machine now, besides this one (the running count of /proc/loadavg, the median of
+// five looks 2 ms apart); -1 when it cannot be read.
+int other_runnable_threads() {
+  int looks[5];
+  for (int& r : looks) {
+    r = -1;
+    if (std::FILE* f = std::fopen("/proc/loadavg", "r")) {
+      double l1, l5, l15;
+      int running = 0, total = 0;
+      if (std::fscanf(f, "%lf %lf %lf %d/%d", &l1, &l5, &l15, &running, &total) == 5) r = running - 1;
+      std::fclose(f);
+    }
+    usleep(2000);
+  }
+  std::sort(looks, looks + 5);
+  return looks[2];
+}
+
 // OpenMP's threads spin between parallel loops unless told otherwise (libgomp: about 0.3 M spins). On a machine
-// whose cores are shared with other jobs, the spinning threads take the cores from the working ones: 200 steps of
-// PistonWaves took 29-30 s with the default and 11 s with OMP_WAIT_POLICY=passive (issue 38). libgomp reads the
-// variable once, before main, so Shoal sets it and starts itself again; a user's own setting is kept.
+// whose cores are busy with other jobs the spinning threads take the cores from the working ones; on an idle
+// machine spinning is what makes the loops fast. Measured on 2 cores, 200 steps of PistonWaves with 2 threads
+// (bench/shared_machine.sh): idle, 2.1 s spinning and 5.7 s passive; beside two busy processes, 10.0 s spinning
+// and 5.0 s passive. So Shoal looks once at the start: if other threads are running on the cores its threads
+// would use, it sets OMP_WAIT_POLICY=passive and starts itself again (libgomp reads the variable before main);
+// otherwise it leaves libgomp's default. A user's own OMP_WAIT_POLICY or GOMP_SPINCOUNT is kept. The choice is
+// named in the backend line of `shoal check` and the run log.
 void choose_openmp_wait_policy(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
-  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0 || setenv("SHOAL_WAIT_POLICY_SET", "1", 1) != 0) return;
+  const int others = other_runnable_threads();
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  if (others < 0 || cores < 1 || others == 0) return;  // an idle machine (or unknown): spinning is fastest
+  const std::string why = std::to_string(others) + " other running thread" + (others > 1 ? "s" : "") + " on " +
+                          std::to_string(cores) + " cores at the start";
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0 || setenv("SHOAL_WAIT_POLICY_SET", why.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);  // returns only if it failed: go on with the default policy
   unsetenv("OMP_WAIT_POLICY");
   unsetenv("SHOAL_WAIT_POLICY_SET");

@@ -1,5 +1,7 @@
 // Advanced shifting (Shifting=4) in still water, shipped case cases/StillWater2D.xml at dp = 0.02 for 10 s
-// (the test). Reference: the water volume is a conserved quantity, and at rest the free surface must
+// (the test; label `slow`, test_regression_advanced_shifting_slow) and for its first 2 s (the CI-sized
+// sibling, label `regression`: the same checks and tolerances over a shorter run, which fails on the same
+// defects: a surface that is shifted outwards shows in the volume within the first second, docs/ci-times.md). Reference: the water volume is a conserved quantity, and at rest the free surface must
 // stay where it started (hydrostatic tank, tests/data/validation/theory/hydrostatic_tank.md). Shifting that
 // pushed surface particles outwards (the failure advanced shifting exists to prevent) would raise the
 // measured surface and so the volume.
@@ -39,9 +41,17 @@ struct VolumeRun {
   RunSummary summary;
 };
 
-// Still water at dp = 0.02 for 10 s with the given formulation; the volume measured at every output (1 s).
+#ifdef SHOAL_SLOW_TEST
+constexpr const char* kSeconds = "10";
+constexpr const char* kOutput = "1";
+#else
+constexpr const char* kSeconds = "2";
+constexpr const char* kOutput = "0.25";
+#endif
+
+// Still water at dp = 0.02 for kSeconds with the given formulation; the volume measured at every output.
 VolumeRun still_water_volume(const std::vector<std::pair<std::string, std::string>>& formulation) {
-  std::vector<std::pair<std::string, std::string>> set = {{"dp", "0.02"}, {"TimeMax", "10"}, {"TimeOut", "1"}};
+  std::vector<std::pair<std::string, std::string>> set = {{"dp", "0.02"}, {"TimeMax", kSeconds}, {"TimeOut", kOutput}};
   set.insert(set.end(), formulation.begin(), formulation.end());
   Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/StillWater2D.xml", set));
   const double z0 = mean_surface(sim, sim.initial_particles());
@@ -57,12 +67,12 @@ VolumeRun still_water_volume(const std::vector<std::pair<std::string, std::strin
   return v;
 }
 
-TEST(AdvancedShifting, StillWaterKeepsItsVolumeForTenSeconds) {
+TEST(AdvancedShifting, StillWaterKeepsItsVolume) {
   const VolumeRun v = still_water_volume({{"Shifting", "advanced"}});
   ASSERT_EQ(v.summary.status, "finished") << v.summary.message;
   EXPECT_EQ(v.summary.fluid_final, v.summary.fluid_initial);
-  std::printf("advanced shifting, still water 10 s: worst volume change %+.3f %% at t = %.1f s\n", 100 * v.worst,
-              v.worst_t);
+  std::printf("advanced shifting, still water %s s: worst volume change %+.3f %% at t = %.2f s\n", kSeconds,
+              100 * v.worst, v.worst_t);
   EXPECT_LT(std::abs(v.worst), 0.005);
   EXPECT_EQ(v.summary.diagnostics.penetrations_max, 0u);
 }
@@ -77,8 +87,8 @@ TEST(AdvancedShifting, AleTermsKeepTheVolumeBetterThanSkillenShifting) {
   const VolumeRun ale = still_water_volume({{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}});
   ASSERT_EQ(skillen.summary.status, "finished") << skillen.summary.message;
   ASSERT_EQ(ale.summary.status, "finished") << ale.summary.message;
-  std::printf("still water 10 s, worst volume change: Skillen %+.3f %% (t = %.1f s), advanced + ALE %+.3f %% (t = %.1f s)\n",
-              100 * skillen.worst, skillen.worst_t, 100 * ale.worst, ale.worst_t);
+  std::printf("still water %s s, worst volume change: Skillen %+.3f %% (t = %.2f s), advanced + ALE %+.3f %% (t = %.2f s)\n",
+              kSeconds, 100 * skillen.worst, skillen.worst_t, 100 * ale.worst, ale.worst_t);
   EXPECT_LT(std::abs(ale.worst), std::abs(skillen.worst));
   EXPECT_LT(std::abs(ale.worst), 0.005);
   EXPECT_EQ(ale.summary.fluid_final, ale.summary.fluid_initial);

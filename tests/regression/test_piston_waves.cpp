@@ -1,5 +1,8 @@
 // cases/PistonWaves.xml (H = 0.15 m, T = 2 s, d = 0.66 m, second order) at its default dp = 0.03 (H/dp = 5)
-// for 14 s, checked two ways:
+// for 14 s (label `slow`: test_regression_piston_waves_slow), checked two ways (1 and 2 below). Its CI-sized
+// sibling (label `regression`: test_regression_piston_waves) runs the first 3 s and does check 2 on the rows of
+// the reference gauges up to 3 s: the same run, so the same numbers, and any change in the physics shows there
+// as in the whole run (the waves have reached x = 6 m by then).
 //  1. Against theory (tests/data/validation/theory/piston_wavemaker_theory.md): the mean zero-up-crossing
 //     height at x = 6.5 m over the waves after the ramp and the arrival of the wave train (t >= 7.6 s)
 //     within 10 % of H. Why 10 %: at 5 particles per wave height WCSPH loses height to numerical
@@ -36,13 +39,19 @@ namespace fs = std::filesystem;
 
 using testing::read_csv;
 
+#ifdef SHOAL_SLOW_TEST
+constexpr const char* kSeconds = "14";
+#else
+constexpr const char* kSeconds = "3";
+#endif
+
 class PistonWaves : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("shoal_piston_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml",
-                             {{"TimeMax", "14"}, {"TimeOut", "7"}}));
+                             {{"TimeMax", kSeconds}, {"TimeOut", "7"}}));
     RunOptions opt;
     opt.out_dir = dir_.string();
     opt.quiet = true;
@@ -54,6 +63,7 @@ class PistonWaves : public ::testing::Test {
 fs::path PistonWaves::dir_;
 RunSummary PistonWaves::summary_;
 
+#ifdef SHOAL_SLOW_TEST  // the waves after the ramp need the whole run
 TEST_F(PistonWaves, HeightAtSixAndAHalfMetresMatchesTheory) {
   ASSERT_EQ(summary_.status, "finished") << summary_.message;
   EXPECT_EQ(summary_.fluid_final, summary_.fluid_initial);
@@ -66,6 +76,7 @@ TEST_F(PistonWaves, HeightAtSixAndAHalfMetresMatchesTheory) {
   EXPECT_NEAR(height, 0.15, 0.10 * 0.15);
   EXPECT_NEAR(period, 2.0, 0.02 * 2.0);
 }
+#endif
 
 TEST_F(PistonWaves, GaugesEqualTheReferenceFiles) {
   ASSERT_EQ(summary_.status, "finished") << summary_.message;
@@ -79,6 +90,9 @@ TEST_F(PistonWaves, GaugesEqualTheReferenceFiles) {
   for (const auto& entry : fs::directory_iterator(dir_ / "gauges")) {
     const fs::path mine = entry.path(), theirs = ref / entry.path().filename();
     if (regenerate) {
+#ifndef SHOAL_SLOW_TEST
+      GTEST_SKIP() << "the references are the whole run's: regenerate with test_regression_piston_waves_slow";
+#endif
       fs::create_directories(ref);
       fs::copy_file(mine, theirs, fs::copy_options::overwrite_existing);
       continue;
@@ -87,9 +101,14 @@ TEST_F(PistonWaves, GaugesEqualTheReferenceFiles) {
     std::string h1, h2;
     const auto a = read_csv(mine, &h1), b = read_csv(theirs, &h2);
     EXPECT_EQ(h1, h2) << mine;
+#ifdef SHOAL_SLOW_TEST
     ASSERT_EQ(a.size(), b.size()) << mine;
+#else  // the rows of the first seconds: every sample the shorter run wrote, up to the reference's own last
+    ASSERT_GT(a.size(), 100u) << mine;
+    ASSERT_LT(a.size(), b.size()) << mine;
+#endif
     double worst = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
       for (std::size_t j = 0; j < a[i].size() && j < b[i].size(); ++j)
         if (std::isfinite(b[i][j])) worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
     EXPECT_LE(worst, 1e-3) << mine.filename() << ": largest difference " << worst;

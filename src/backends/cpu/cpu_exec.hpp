@@ -32,9 +32,11 @@ class CpuExec {
 
   std::string describe() const {
     const char* policy = std::getenv("OMP_WAIT_POLICY");
-    const std::string wait = !policy ? "default wait policy"
-                             : std::getenv("SHOAL_WAIT_POLICY_SET") ? "passive wait, set by shoal"
-                                                                   : std::string("OMP_WAIT_POLICY=") + policy;
+    const char* why = std::getenv("SHOAL_WAIT_POLICY_SET");  // set by shoal's main (app/main.cpp)
+    const std::string wait = why ? std::string("passive wait: ") + why
+                             : policy ? std::string("OMP_WAIT_POLICY=") + policy
+                             : std::getenv("GOMP_SPINCOUNT") ? std::string("GOMP_SPINCOUNT=") + std::getenv("GOMP_SPINCOUNT")
+                                                             : "spinning wait: the cores were idle at the start";
     return "cpu (OpenMP, " + std::to_string(omp_get_max_threads()) + " threads, " + wait + ")";
   }
 
