@@ -120,11 +120,18 @@ def main():
             arrive = wave.start + ramp + x / wave.cg
             th = np.array([wave.eta(x, tt) if tt >= arrive else np.nan for tt in t])
             ax.plot(t, eta, "b-", lw=1, label="Shoal")
-            ax.plot(t, th, "k--", lw=1, label="Stokes 2nd order")
-            ax.set_ylabel(f"η (m)\nx={x:g}")
+            if np.isfinite(th).any():  # a gauge the waves have not reached yet has no theory curve to show
+                ax.plot(t, th, "k--", lw=1, label="Stokes 2nd order")
+            ax.set_ylabel(f"η (m)\nx = {x:g} m")
             ax.grid(alpha=0.3)
-        axes[0].legend(loc="upper left", fontsize=8)
+            ax.legend(loc="upper left", fontsize=7)
         axes[-1].set_xlabel("t (s)")
+        form = info.get("formulation", {})
+        what = ", ".join(str(form[k]) for k in ("kernel", "viscosity", "density_diffusion", "shifting",
+                                                  "step_algorithm", "boundary") if k in form)
+        fig.suptitle(f"{info.get('name', 'run')}: H = {wave.H} m, T = {wave.T} s, d = {d} m; "
+                     f"dp = {info['constants']['dp']} m (H/dp = {wave.H / info['constants']['dp']:.1f})\n{what}",
+                     fontsize=8)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=110)
         print("plot:", args.plot)
