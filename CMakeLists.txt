@@ -79,12 +79,12 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/backends/cpu/cpu_backend.cpp
   ${CMAKE_SOURCE_DIR}/src/output/atomic_file.cpp
   ${CMAKE_SOURCE_DIR}/src/output/particle_writer.cpp
-  ${CMAKE_SOURCE_DIR}/src/output/run_report.cpp
-  ${CMAKE_SOURCE_DIR}/src/output/checkpoint.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/run_report.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/checkpoint.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/surge_front.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/gauges.cpp
   ${CMAKE_SOURCE_DIR}/src/measure/diagnostics.cpp
-  ${CMAKE_SOURCE_DIR}/src/solver/motion.cpp
+  ${CMAKE_SOURCE_DIR}/src/case/motion.cpp
   ${CMAKE_SOURCE_DIR}/src/app/commands.cpp
   ${SHOAL_GIT_COMMIT_SOURCE}
 )

@@ -55,7 +55,11 @@ if(SHOAL_NATIVE)  # its reference gauges are of the portable build (see the test
   target_compile_definitions(test_regression_piston_waves PRIVATE SHOAL_NATIVE_BUILD)
   target_compile_definitions(test_regression_piston_waves_slow PRIVATE SHOAL_NATIVE_BUILD)
 endif()
-shoal_test(test_regression_advanced_shifting_slow slow regression/test_advanced_shifting.cpp)
+# (its tests are named like the sibling's: the prefix keeps the two apart in ctest, which would otherwise
+# register one name twice and give both the `slow` label)
+shoal_test_executable(test_regression_advanced_shifting_slow regression/test_advanced_shifting.cpp)
+gtest_discover_tests(test_regression_advanced_shifting_slow TEST_PREFIX "Slow." PROPERTIES LABELS slow
+                     DISCOVERY_TIMEOUT 60)
 shoal_slow_sibling(test_regression_advanced_shifting_slow)
 shoal_test(test_stability stability stability/test_stability.cpp)
 shoal_test(test_regression_piston_ncp slow regression/test_piston_ncp.cpp)

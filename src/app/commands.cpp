@@ -11,7 +11,7 @@
 #include "case/loader.hpp"
 #include "case/parameters.hpp"
 #include "output/atomic_file.hpp"
-#include "output/run_report.hpp"
+#include "solver/run_report.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
 
@@ -103,6 +103,11 @@ int check(const CommandLine& cl) {
               name_of(f.kernel), name_of(f.visco), f.visco_value, f.visco_bound_factor, name_of(f.diffusion),
               f.diffusion_delta, name_of(f.step),
               f.step == StepAlgorithm::Verlet ? (" (Euler every " + std::to_string(f.verlet_steps) + ")").c_str() : "");
+  const TermNames t = sim.terms();
+  std::printf("compiled    kernel %s, viscosity %s, density diffusion %s, shifting %s, ALE %s, pressure gradient %s, "
+              "divergence cleaning %s\n",
+              t.kernel.c_str(), t.viscosity.c_str(), t.diffusion.c_str(), t.shifting.c_str(), t.ale.c_str(),
+              t.pressure.c_str(), t.cleaning.c_str());
   std::printf("backend     %s\n", sim.backend_name().c_str());
   std::printf("memory      about %.1f MiB\n", sim.memory_estimate_bytes() / 1048576.0);
   const int outputs = int(std::floor(s.run.time_max / s.run.time_out + 1e-9)) + 1;

@@ -3,8 +3,8 @@
 // then fluid; ids are that order.
 #pragma once
 #include "case/case_spec.hpp"
-#include "solver/particles.hpp"
-#include "solver/setup.hpp"
+#include "model/particles.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

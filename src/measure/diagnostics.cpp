@@ -11,7 +11,7 @@
 #include "shoal/physics/continuity.hpp"
 #include "shoal/physics/eos.hpp"
 #include "shoal/physics/kernels.hpp"
-#include "solver/motion.hpp"
+#include "case/motion.hpp"
 
 namespace shoal {
 

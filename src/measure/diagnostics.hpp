@@ -24,8 +24,8 @@
 #include <string>
 
 #include "case/case_spec.hpp"
-#include "solver/particles.hpp"
-#include "solver/setup.hpp"
+#include "model/particles.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

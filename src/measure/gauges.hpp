@@ -19,8 +19,8 @@
 
 #include "case/case_spec.hpp"
 #include "measure/gauge_probe.hpp"
-#include "solver/particles.hpp"
-#include "solver/setup.hpp"
+#include "model/particles.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

@@ -3,7 +3,7 @@
 // particles within `radius`. Detached droplets ahead of the front do not count, as in the experiments
 // (Koshizuka & Oka 1996 measured the front of the connected water).
 #pragma once
-#include "solver/particles.hpp"
+#include "model/particles.hpp"
 
 namespace shoal {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "solver/particles.hpp"
-#include "solver/setup.hpp"
+#include "model/particles.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

@@ -1,12 +1,12 @@
-// Restarting a run from its checkpoint (output/checkpoint.hpp): what must match, and the state to upload.
+// Restarting a run from its checkpoint (solver/checkpoint.hpp): what must match, and the state to upload.
 #pragma once
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "case/case_spec.hpp"
-#include "output/checkpoint.hpp"
-#include "solver/particles.hpp"
+#include "solver/checkpoint.hpp"
+#include "model/particles.hpp"
 
 namespace shoal {
 

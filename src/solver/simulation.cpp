@@ -11,12 +11,12 @@
 
 #include "case/generate.hpp"
 #include "measure/gauges.hpp"
-#include "solver/motion.hpp"
+#include "case/motion.hpp"
 #include "solver/restart.hpp"
 #include "output/log.hpp"
-#include "output/checkpoint.hpp"
+#include "solver/checkpoint.hpp"
 #include "output/particle_writer.hpp"
-#include "output/run_report.hpp"
+#include "solver/run_report.hpp"
 #include "shoal/core/error.hpp"
 
 namespace shoal {
@@ -89,6 +89,7 @@ Simulation::Simulation(CaseSpec spec) : spec_(std::move(spec)), setup_(make_setu
 Simulation::~Simulation() = default;
 
 std::string Simulation::backend_name() const { return backend_->name(); }
+TermNames Simulation::terms() const { return backend_->terms(); }
 
 InteractionTimes Simulation::time_interaction(int repeats) {
   backend_->upload(initial_);

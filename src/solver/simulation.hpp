@@ -8,8 +8,8 @@
 
 #include "case/case_spec.hpp"
 #include "measure/diagnostics.hpp"
-#include "solver/backend.hpp"
-#include "solver/particles.hpp"
+#include "backends/backend.hpp"
+#include "model/particles.hpp"
 #include "solver/setup.hpp"
 
 namespace shoal {
@@ -23,7 +23,7 @@ struct RunOptions {
   // Called at every output time with the host particles (tests and in-process measurements).
   std::function<void(double time, long step, const Particles&)> on_output;
   bool output_without_files = false;  // call on_output at TimeOut intervals even when out_dir is empty
-  // Go on from out_dir/checkpoint.bin (output/checkpoint.hpp) instead of t = 0: the run's files keep what
+  // Go on from out_dir/checkpoint.bin (solver/checkpoint.hpp) instead of t = 0: the run's files keep what
   // was written up to the checkpoint and grow from there.
   bool restart = false;
   // How an earlier run in out_dir ended ("finished", "failed", "interrupted", or "killed" when its run.json still
@@ -61,6 +61,7 @@ class Simulation {
   std::size_t memory_estimate_bytes() const { return memory_estimate_; }
   std::size_t backend_memory_bytes() const;  // what the backend holds now
   std::string backend_name() const;
+  TermNames terms() const;  // the compiled terms, named from their types
 
   RunSummary run(const RunOptions& options);
   // Benchmarks: uploads the initial particles and times `repeats` interactions (sort, forces) on them.

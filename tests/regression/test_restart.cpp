@@ -1,4 +1,4 @@
-// Restart (`shoal run --restart`, output/checkpoint.hpp): a run stopped and restarted from its checkpoint
+// Restart (`shoal run --restart`, solver/checkpoint.hpp): a run stopped and restarted from its checkpoint
 // must give what the same run gives uninterrupted. Reference: the uninterrupted run itself. Tolerances:
 //  - Symplectic: none (bitwise). The checkpoint holds the full state of the time loop (positions in double,
 //    velocity, density and psi as the backend holds them, the next time step), the backend's arrays come back
@@ -18,7 +18,7 @@
 #include <unistd.h>
 
 #include "case/loader.hpp"
-#include "output/checkpoint.hpp"
+#include "solver/checkpoint.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
 #include "support/csv.hpp"

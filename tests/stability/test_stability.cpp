@@ -1,6 +1,7 @@
 // Stability suite: hard cases x formulations, each at a coarse resolution, checked with the solver's own
 // run-time invariants (measure/diagnostics.hpp, written to diagnostics.csv at every output step).
-// Label `stability`: the CI-sized matrix; label `slow` (test_stability_slow): long and 3D runs.
+// Label `stability`: the CI-sized matrix; label `slow` (test_stability_slow): long and 3D runs, and the CI
+// cases' costliest rows (slow_row below).
 // Checks, with their thresholds:
 //  - the run finishes: a NaN/Inf stops it with the step, particle id, position and state (exit 1), and the
 //    state before the failing step stays on disk in the run directory;
@@ -295,9 +296,6 @@ void check_stable(const HardCase& hc, const Formulation& form) {
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
-#ifndef SHOAL_STABILITY_SLOW
-class Stability : public ::testing::TestWithParam<std::tuple<int, int>> {};
-
 const std::vector<HardCase>& ci_cases() {
   static const std::vector<HardCase> c = {dam_break_plunge(), drop_into_pool(), jet_on_plate(),
                                           sloshing_near_resonance(), still_water_low_hdp(), still_water_long(8),
@@ -305,33 +303,68 @@ const std::vector<HardCase>& ci_cases() {
   return c;
 }
 
-TEST_P(Stability, StaysStable) {
-  check_stable(ci_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
+// The test budget (make test <= 30 min on 2 cores, build included; docs/ci-times.md): the CI matrix runs the
+// three impacts (plunge, drop, jet: 6-30 s a row on 2 cores) with every formulation, and the four long cases
+// (sloshing, low h/dp, still water 8 s, steep waves: 45-150 s a row) with the standard formulation; their other
+// rows run in the slow matrix (test_stability_slow). What a slow row guards has a CI sibling on both sides: its
+// formulation through three violent impacts, and its case with the standard formulation.
+bool slow_row(const std::string& hard_case, const std::string& formulation) {
+  const bool impact = hard_case == "DamBreak2DPlunge" || hard_case == "DropIntoPool" || hard_case == "JetOnPlate";
+  return !impact && formulation != "standard";
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::Combine(::testing::Range(0, int(ci_cases().size())), ::testing::Range(0, int(formulations().size()))),
-                         [](const auto& info) {
-                           return ci_cases()[std::get<0>(info.param)].name + "_" +
-                                  formulations()[std::get<1>(info.param)].name;
-                         });
+using Row = std::pair<int, int>;  // (case, formulation)
+
+std::vector<Row> rows(const std::vector<HardCase>& cases, bool slow) {
+  std::vector<Row> r;
+  for (int c = 0; c < int(cases.size()); ++c)
+    for (int f = 0; f < int(formulations().size()); ++f)
+      if (slow_row(cases[c].name, formulations()[f].name) == slow) r.push_back({c, f});
+  return r;
+}
+
+#ifndef SHOAL_STABILITY_SLOW
+class Stability : public ::testing::TestWithParam<Row> {};
+
+TEST_P(Stability, StaysStable) {
+  check_stable(ci_cases()[GetParam().first], formulations()[GetParam().second]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, Stability, ::testing::ValuesIn(rows(ci_cases(), false)), [](const auto& info) {
+  return ci_cases()[info.param.first].name + "_" + formulations()[info.param.second].name;
+});
 
 #else
-class StabilitySlow : public ::testing::TestWithParam<std::tuple<int, int>> {};
+class StabilitySlow : public ::testing::TestWithParam<Row> {};
 
+// The long and 3D cases with every formulation, then the CI cases' slow rows.
 const std::vector<HardCase>& slow_cases() {
-  static const std::vector<HardCase> c = {dam_break_3d(), still_water_long(60), still_water_long_ddt_all_fluid(60)};
+  static const std::vector<HardCase> c = [] {
+    std::vector<HardCase> all = {dam_break_3d(), still_water_long(60), still_water_long_ddt_all_fluid(60)};
+    all.insert(all.end(), ci_cases().begin(), ci_cases().end());
+    return all;
+  }();
   return c;
 }
 
-TEST_P(StabilitySlow, StaysStable) {
-  check_stable(slow_cases()[std::get<0>(GetParam())], formulations()[std::get<1>(GetParam())]);
+std::vector<Row> slow_rows() {
+  std::vector<Row> r;
+  for (int c = 0; c < 3; ++c)
+    for (int f = 0; f < int(formulations().size()); ++f) r.push_back({c, f});
+  for (const Row& row : rows(slow_cases(), true))
+    if (row.first >= 3) r.push_back(row);  // (the first three run every formulation above)
+  return r;
 }
 
-INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::Combine(::testing::Range(0, int(slow_cases().size())), ::testing::Range(0, int(formulations().size()))),
-                         [](const auto& info) {
-                           return slow_cases()[std::get<0>(info.param)].name + "_" +
-                                  formulations()[std::get<1>(info.param)].name;
-                         });
+TEST_P(StabilitySlow, StaysStable) {
+  check_stable(slow_cases()[GetParam().first], formulations()[GetParam().second]);
+}
+
+// (a CI case's row carries the prefix CiCase_: the 8 s still water shares its name with the 60 s one)
+INSTANTIATE_TEST_SUITE_P(Matrix, StabilitySlow, ::testing::ValuesIn(slow_rows()), [](const auto& info) {
+  return std::string(info.param.first >= 3 ? "CiCase_" : "") + slow_cases()[info.param.first].name + "_" +
+         formulations()[info.param.second].name;
+});
 #endif
 
 }  // namespace

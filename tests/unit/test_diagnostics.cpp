@@ -7,7 +7,7 @@
 
 #include "case/loader.hpp"
 #include "measure/diagnostics.hpp"
-#include "solver/motion.hpp"
+#include "case/motion.hpp"
 #include "solver/setup.hpp"
 
 namespace shoal {

@@ -113,8 +113,8 @@ TEST(Shifting, OffAllocatesNothing) {
   on.run(opt);
   EXPECT_EQ(on.backend_memory_bytes() - off.backend_memory_bytes(),
             off.particles().size() * sizeof(ShiftAccum));
-  EXPECT_EQ(off.backend_name().find("standard shifting"), std::string::npos);
-  EXPECT_NE(on.backend_name().find("standard shifting"), std::string::npos);
+  EXPECT_EQ(off.backend_name().find("StandardShifting"), std::string::npos);
+  EXPECT_NE(on.backend_name().find("StandardShifting"), std::string::npos);
 }
 
 // Advanced shifting's free-surface pass belongs to the Symplectic predictor: with Verlet it is an error,

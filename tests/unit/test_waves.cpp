@@ -14,7 +14,7 @@
 #include "case/loader.hpp"
 #include "shoal/core/error.hpp"
 #include "measure/gauges.hpp"
-#include "solver/motion.hpp"
+#include "case/motion.hpp"
 #include "solver/simulation.hpp"
 #include "support/test_cases.hpp"
 

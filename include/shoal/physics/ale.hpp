@@ -58,7 +58,7 @@ struct NoAleCorrection {
 
 struct AleCorrection {
   static constexpr bool active = true;
-  static constexpr const char* name = "ALE terms";
+  static constexpr const char* name = "AleAntuono2021";
   bool paired = false;  // form 2 (see above); false: form 1, the seed's
 
   // shift_a, shift_b: the shifting velocities û (zero for a wall b).

@@ -43,7 +43,7 @@ struct NoDivergenceCleaning {
 
 struct DivergenceCleaning {
   static constexpr bool active = true;
-  static constexpr const char* name = "divergence cleaning (Fourtakas2025)";
+  static constexpr const char* name = "DivCleanFourtakas2025";
   real c0sq = 0, kappa = 0, inv_h = 0, floor_speed = 0;  // floor_speed = sigma c0
 
   // Pair acceleration of fluid particle a: -m_b (psi_a / rho_b + psi_b / rho_a) grad_a W_ab.

@@ -46,7 +46,7 @@ struct SymmetricPressure {
 
 struct NonConservativePressure {
   static constexpr bool active = true;
-  static constexpr const char* name = "non-conservative pressure";
+  static constexpr const char* name = "NcPressureMichel2023";
   real shepard_min = real(0.95);
   real w0 = 0;  // W(0), for a's own term of the Shepard sum
   bool two_d = true;

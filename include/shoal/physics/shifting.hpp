@@ -34,7 +34,7 @@ struct NoShifting {
 
 struct StandardShifting {
   static constexpr bool active = true;
-  static constexpr const char* name = "standard shifting";
+  static constexpr const char* name = "StandardShifting";
   int mode = 3;  // 1 ignore walls, 2 ignore fixed walls, 3 full
 
   // r_dot_gradw = x_ab . grad_a W_ab; wall_b / fixed_b describe the neighbour.

@@ -12,7 +12,7 @@
 #include "backends/common/particle_view.hpp"
 #include "neighbours/grid_geometry.hpp"
 #include "shoal/physics/free_surface.hpp"
-#include "solver/particles.hpp"
+#include "model/particles.hpp"
 
 namespace shoal {
 

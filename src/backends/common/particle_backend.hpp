@@ -25,7 +25,7 @@
 #include "backends/common/stage_setup.hpp"
 #include "backends/common/term_selection.hpp"
 #include "shoal/physics/eos.hpp"
-#include "solver/backend.hpp"
+#include "backends/backend.hpp"
 
 #ifndef SHOAL_CELL_DIVISOR
 #define SHOAL_CELL_DIVISOR 2
@@ -38,7 +38,7 @@ struct ForceKernel {
   using Fn = StepMaxima (*)(Exec&, const void* terms, const InteractionInput&, const InteractionOutput&);
   std::shared_ptr<void> terms;
   Fn fn = nullptr;
-  std::string description;
+  TermNames names;
   bool shifting = false, cleaning = false, ale = false, ncpress = false;
 };
 
@@ -52,7 +52,7 @@ template <class Exec>
 ForceKernel<Exec> select_forces(const SimulationSetup& s) {
   return with_force_terms(s, [&](const auto& terms) {
     using Terms = std::decay_t<decltype(terms)>;
-    return ForceKernel<Exec>{std::make_shared<Terms>(terms), &run_forces<Exec, Terms>, describe(s, terms),
+    return ForceKernel<Exec>{std::make_shared<Terms>(terms), &run_forces<Exec, Terms>, term_names(s, terms),
                              Terms::ShiftingType::active, Terms::CleaningType::active, Terms::AleType::active,
                              Terms::PressureType::active};
   });
@@ -85,7 +85,8 @@ class ParticleBackend final : public Backend {
     if (!s.damping.empty()) zones_.upload(s.damping);
   }
 
-  std::string name() const override { return exec_.describe() + ": " + forces_.description; }
+  std::string name() const override { return exec_.describe() + ": " + forces_.names.joined(); }
+  TermNames terms() const override { return forces_.names; }
   std::size_t size() const override { return n_; }
 
   void upload(const Particles& p) override {

@@ -17,7 +17,7 @@
 #include "shoal/physics/pressure_gradient.hpp"
 #include "shoal/physics/shifting.hpp"
 #include "shoal/physics/viscosity.hpp"
-#include "solver/particles.hpp"
+#include "model/particles.hpp"
 
 namespace shoal {
 

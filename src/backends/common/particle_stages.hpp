@@ -9,7 +9,7 @@
 #include "shoal/physics/divergence_cleaning.hpp"
 #include "shoal/physics/integrators.hpp"
 #include "shoal/physics/shifting.hpp"
-#include "solver/particles.hpp"
+#include "model/particles.hpp"
 
 namespace shoal::stage {
 

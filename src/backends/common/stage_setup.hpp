@@ -3,7 +3,7 @@
 #include "backends/common/free_surface_particle.hpp"
 #include "backends/common/particle_stages.hpp"
 #include "shoal/physics/shifting_advanced.hpp"
-#include "solver/setup.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

@@ -9,8 +9,9 @@
 #include <string>
 #include <type_traits>
 
+#include "backends/backend.hpp"
 #include "backends/common/particle_interaction.hpp"
-#include "solver/setup.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 
@@ -115,18 +116,21 @@ auto with_force_terms(const SimulationSetup& s, F&& f) {
   return term_selection_detail::with_viscosity(s, f, CubicSpline(c.h, c.dim));
 }
 
-// "kernel + viscosity + diffusion + shifting [+ divergence cleaning]", for the log.
+// The names of the compiled terms, from their types (each term type carries its `name`).
 template <class Terms>
-std::string describe(const SimulationSetup& s, const Terms& t) {
+TermNames term_names(const SimulationSetup& s, const Terms& t) {
   (void)t;
   using T = std::decay_t<decltype(t)>;
-  std::string d = std::string(name_of(s.formulation.kernel)) + " + " + decltype(T::viscosity)::name + " + " +
-                  decltype(T::diffusion)::name + " + " +
-                  (s.formulation.advanced_shifting() ? "advanced shifting" : decltype(T::shifting)::name);
-  if (T::AleType::active) d += std::string(" + ") + T::AleType::name;
-  if (T::PressureType::active) d += std::string(" + ") + T::PressureType::name;
-  if (T::CleaningType::active) d += std::string(" + ") + T::CleaningType::name;
-  return d;
+  TermNames n;
+  n.kernel = name_of(s.formulation.kernel);
+  n.viscosity = decltype(T::viscosity)::name;
+  n.diffusion = decltype(T::diffusion)::name;
+  n.shifting = s.formulation.advanced_shifting() ? "AdvancedShifting (Ricci2025)" : decltype(T::shifting)::name;
+  if (T::ShiftingType::active) n.shifting += s.formulation.shift_lind ? " (Lind2012)" : " (Skillen2013)";
+  n.ale = T::AleType::active ? T::AleType::name : "none";
+  n.pressure = T::PressureType::active ? T::PressureType::name : "symmetric";
+  n.cleaning = T::CleaningType::active ? T::CleaningType::name : "none";
+  return n;
 }
 
 }  // namespace shoal

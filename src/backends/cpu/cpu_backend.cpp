@@ -2,11 +2,9 @@
 // arrays (backends/cpu/cpu_exec.hpp).
 #include "backends/common/particle_backend.hpp"
 #include "backends/cpu/cpu_exec.hpp"
-#include "solver/backend.hpp"
+#include "backends/backend.hpp"
 
 namespace shoal {
-
-const char* name_of(ExclusionReason r) { return r == ExclusionReason::Density ? "density" : "position"; }
 
 std::unique_ptr<Backend> make_cpu_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,
                                           const Vec3d& domain_min, const Vec3d& domain_max) {

@@ -17,7 +17,7 @@
 #include "backends/cpu/free_surface_pass.hpp"
 #include "measure/gauges.hpp"
 #include "neighbours/cell_list.hpp"
-#include "solver/setup.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

@@ -2,7 +2,7 @@
 // launches (backends/cuda/cuda_exec.cuh).
 #include "backends/common/particle_backend.hpp"
 #include "backends/cuda/cuda_exec.cuh"
-#include "solver/backend.hpp"
+#include "backends/backend.hpp"
 
 namespace shoal {
 

@@ -13,7 +13,7 @@
 #include "backends/cuda/gpu_cell_list.cuh"
 #include "backends/cuda/kernels.cuh"
 #include "measure/gauge_probe.hpp"
-#include "solver/setup.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 

@@ -1,7 +1,7 @@
 // Built instead of the CUDA backend when Shoal is configured without CUDA (SHOAL_CUDA=OFF).
 #include <stdexcept>
 
-#include "solver/backend.hpp"
+#include "backends/backend.hpp"
 
 namespace shoal {
 

@@ -1,4 +1,4 @@
-#include "output/checkpoint.hpp"
+#include "solver/checkpoint.hpp"
 
 #include <cerrno>
 #include <cstdint>

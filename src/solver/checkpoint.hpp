@@ -10,8 +10,8 @@
 
 #include "measure/diagnostics.hpp"
 #include "output/particle_writer.hpp"
-#include "solver/backend.hpp"
-#include "solver/particles.hpp"
+#include "backends/backend.hpp"
+#include "model/particles.hpp"
 
 namespace shoal {
 

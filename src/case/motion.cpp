@@ -1,4 +1,4 @@
-#include "solver/motion.hpp"
+#include "case/motion.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "output/run_report.hpp"
+#include "solver/run_report.hpp"
 
 #include <sstream>
 
@@ -27,6 +27,9 @@ void write_run_json(const std::string& path, const Simulation& sim, const RunSum
       .set("visco_bound_factor", f.visco_bound_factor).set("density_diffusion", name_of(f.diffusion))
       .set("density_diffusion_delta", f.diffusion_delta).set("step_algorithm", name_of(f.step))
       .set("boundary", "DBC");
+  const TermNames terms = sim.terms();  // what was compiled, named from the term types
+  formulation.set("shifting", terms.shifting).set("ale", terms.ale).set("pressure_gradient", terms.pressure)
+      .set("divergence_cleaning", terms.cleaning).set("terms", terms.joined());
   Json counts = Json::object();
   counts.set("particles_initial", s.particles_initial).set("particles_final", s.particles_final)
       .set("fluid_initial", s.fluid_initial).set("fluid_final", s.fluid_final)

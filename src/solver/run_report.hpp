@@ -3,13 +3,12 @@
 #include <string>
 #include <vector>
 
+#include "model/version.hpp"
 #include "solver/simulation.hpp"
 
 namespace shoal {
 
 void write_run_json(const std::string& path, const Simulation& sim, const RunSummary& summary);
 void write_excluded_csv(const std::string& path, const std::vector<ExcludedParticle>& excluded);
-const char* shoal_version();
-const char* shoal_git_commit();
 
 }  // namespace shoal

@@ -8,31 +8,23 @@
 
 #include "measure/gauge_probe.hpp"
 #include "shoal/physics/time_step.hpp"
-#include "solver/particles.hpp"
-#include "solver/setup.hpp"
+#include "model/exclusion.hpp"
+#include "model/particles.hpp"
+#include "model/setup.hpp"
 
 namespace shoal {
 
-enum class ExclusionReason : int { Density = 0, Position = 1 };
-const char* name_of(ExclusionReason r);
-
-struct ExcludedParticle {
-  std::uint32_t id;
-  Vec3d pos;
-  Vec3f vel;
-  real rho;
-  ExclusionReason reason;
-  double time;
-  long step;
-};
-
-// A particle whose state is not a number: the run cannot go on.
-struct InvalidParticle {
-  bool found = false;
-  std::uint32_t id = 0;
-  Vec3d pos;
-  Vec3f vel;
-  real rho = 0;
+// The compiled terms of the run, named from their types (backends/common/term_selection.hpp).
+struct TermNames {
+  std::string kernel, viscosity, diffusion, shifting, ale, pressure, cleaning;
+  // "kernel + viscosity + diffusion + shifting [+ ALE] [+ pressure] [+ cleaning]", for the log.
+  std::string joined() const {
+    std::string d = kernel + " + " + viscosity + " + " + diffusion + " + " + shifting;
+    if (ale != "none") d += " + " + ale;
+    if (pressure != "symmetric") d += " + " + pressure;
+    if (cleaning != "none") d += " + " + cleaning;
+    return d;
+  }
 };
 
 // Mean seconds per call of the two parts of an interaction (benchmarks only).
@@ -45,6 +37,7 @@ class Backend {
  public:
   virtual ~Backend() = default;
   virtual std::string name() const = 0;
+  virtual TermNames terms() const = 0;
   virtual void upload(const Particles& particles) = 0;
   virtual void download(Particles& particles) const = 0;
   virtual std::size_t size() const = 0;
