@@ -78,6 +78,7 @@ def main():
     ap.add_argument("-o", "--out", help="Markdown page to write (default: print)")
     ap.add_argument("--source", default=None, help="what the log is, for the page's first line")
     ap.add_argument("--budget", type=float, help="exit 1 when the tests took longer (seconds)")
+    ap.add_argument("--append", help="a Markdown file whose text follows the tables (what moved to `slow`)")
     args = ap.parse_args()
     try:
         with open(args.log) as f:
@@ -89,6 +90,12 @@ def main():
     ctest = os.path.abspath(args.ctest) if os.sep in args.ctest else args.ctest
     info = labels_and_programs(args.build_dir, ctest) if args.build_dir else {}
     text, total = table(rows, info, args.source or f"`{os.path.basename(args.log)}`")
+    if args.append:
+        try:
+            with open(args.append) as f:
+                text += f.read()
+        except OSError as e:
+            sys.exit(f"ci_times: cannot read {args.append}: {e.strerror}")
     if args.out:
         with open(args.out, "w") as f:
             f.write(text)

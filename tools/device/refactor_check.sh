@@ -3,7 +3,7 @@
 # and an older commit's tree (build-old, from OLD_TAR, made with `git archive COMMIT -o .carry/old.tar`), then
 # runs the CUDA tests, tools/same_numbers.sh on the CUDA backend (old against new, bit for bit), and bench_cuda
 # of both, alternating (ABAB), on at most BENCH_MAX particles. Everything goes to $OUT/refactor_check.log.
-# usage: OLD_TAR=.carry/old.tar tools/device/refactor_check.sh [build|tests|bench]...   (default: all three)
+# usage: OLD_TAR=.carry/old.tar [LEAN=1] tools/device/refactor_check.sh [build|tests|bench]...   (default: all three)
 set -u
 log=${OUT:-/tmp}/refactor_check.log
 exec > >(tee -a "$log") 2>&1
@@ -22,9 +22,10 @@ for s in "${steps[@]}"; do
       mkdir -p build-gpu build-old
       configure . build-gpu && configure /tmp/old-src build-old || exit 1
       t0=$SECONDS
-      "$cmake" --build build-gpu -j 10 --target shoal test_cuda_backend bench_cuda > build-gpu.build.log 2>&1 &
+      bench=(bench_cuda); [[ -n ${LEAN:-} ]] && bench=()  # LEAN=1: no benchmark builds (a short device window)
+      "$cmake" --build build-gpu -j 10 --target shoal test_cuda_backend "${bench[@]}" > build-gpu.build.log 2>&1 &
       new_pid=$!
-      "$cmake" --build build-old -j 6 --target shoal bench_cuda > build-old.build.log 2>&1 &
+      "$cmake" --build build-old -j 6 --target shoal "${bench[@]}" > build-old.build.log 2>&1 &
       old_pid=$!
       wait $new_pid || { grep -m20 -B2 -A8 error build-gpu.build.log; exit 1; }
       echo "refactor_check: new tree built in $((SECONDS - t0)) s"
