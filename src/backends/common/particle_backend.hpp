@@ -91,7 +91,6 @@ class ParticleBackend final : public Backend {
 
   void upload(const Particles& p) override {
     n_ = std::uint32_t(p.size());
-    needs_.bodies = false;
     body_count_ = 0;
     for (auto b : p.body) body_count_ = b > body_count_ ? b : body_count_;
     needs_.bodies = body_count_ > 0;

@@ -115,10 +115,15 @@ struct ParticleArrays {
   void for_each(F&& f) const {
     const_cast<ParticleArrays*>(this)->for_each([&](const auto& a, const FieldInfo& i) { f(a, i); });
   }
-  // f(copy, original, info of the copy) for the step-start and previous-step copies.
+  // f(copy, original, info of the copy) for the step-start and previous-step copies (the predictor calls it
+  // every step: each copy's info is looked up once).
   template <class F>
   void for_each_copy(F&& f) {
-#define SHOAL_VISIT_COPY(copy, original) f(copy, original, info_of(#copy));
+#define SHOAL_VISIT_COPY(copy, original)             \
+  {                                                  \
+    static const FieldInfo copy##_info = info_of(#copy); \
+    f(copy, original, copy##_info);                  \
+  }
     SHOAL_PARTICLE_FIELD_COPIES(SHOAL_VISIT_COPY)
 #undef SHOAL_VISIT_COPY
   }
