@@ -3,7 +3,8 @@
 # outputs bit for bit (every frame's datasets with h5diff, at zero tolerance; the gauges and diagnostics CSVs
 # byte for byte). The cases cover every code path a backend has: moving bodies, damping and gauges
 # (PistonWaves), Verlet and Symplectic, standard and advanced shifting with the ALE terms, the
-# non-conservative pressure and the free-surface output, divergence cleaning, periodic sides, 3D, and
+# non-conservative pressure and the free-surface output, the cubic spline (tensile correction) with Fourtakas
+# full diffusion, the paired ALE form, divergence cleaning, periodic sides, 3D, and
 # particles excluded mid-run.
 #   tools/same_numbers.sh OLD_SHOAL NEW_SHOAL [--backend cuda] [--threads N]
 # Prints one line per case and exits 1 if any differs. Each binary runs with the same thread count, since the
@@ -42,6 +43,8 @@ cases=(
   "taylor-green|cases/TaylorGreen2D.xml|--max-steps 200 --set TimeOut=0.01"
   "dambreak3d|cases/DamBreak3D.xml|--max-steps 60 --set dp=0.05 --set TimeOut=0.02"
   "excluded-symplectic|cases/DamBreak2D.xml|--max-steps 300 --set dp=0.05 --set RhopOutMax=1002.2 --set StepAlgorithm=symplectic --set TimeOut=0.05"
+  "dambreak-cubic-fourtakas-full|cases/DamBreak2D.xml|--max-steps 200 --set dp=0.04 --set Kernel=1 --set DensityDT=3 --set TimeOut=0.05"
+  "stillwater-adv-ale-paired|cases/StillWater2D.xml|--max-steps 150 --set Shifting=advanced --set ShiftAdvALE=2 --set TimeOut=0.02"
   "excluded-verlet|cases/DamBreak2D.xml|--max-steps 300 --set dp=0.05 --set RhopOutMax=1002.2 --set StepAlgorithm=verlet --set TimeOut=0.05"
 )
 fail=0

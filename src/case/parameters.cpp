@@ -50,8 +50,9 @@ std::vector<ParamDef> build_table() {
       {"Kernel", P::Enum, "wendland", 0, kInf, "-", "Smoothing kernel (support 2h).",
        {{"cubic", 1}, {"wendland", 2}}},
       {"ViscoTreatment", P::Enum, "artificial", 0, kInf, "-",
-       "Viscosity: artificial (Monaghan 1992) or laminar (Lo & Shao 2002).",
-       {{"artificial", 1}, {"laminar", 3}}},
+       "Viscosity: artificial (Monaghan 1992), laminar (Lo & Shao 2002) or laminar with SPS turbulence "
+       "(laminarsps, Dalrymple & Rogers 2006).",
+       {{"artificial", 1}, {"laminarsps", 2}, {"laminar", 3}}},
       {"Visco", P::Real, "", 0, 10, "- or m^2/s", "alpha of artificial viscosity, or kinematic nu of laminar.", {}},
       {"ViscoBoundFactor", P::Real, "1", 0, 100, "-", "Multiplies Visco for fluid-wall pairs.", {}},
       {"DensityDT", P::Enum, "none", 0, kInf, "-",

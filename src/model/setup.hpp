@@ -12,7 +12,7 @@ namespace shoal {
 
 enum class KernelKind : int { Cubic = 1, Wendland = 2 };
 enum class StepAlgorithm : int { Verlet = 1, Symplectic = 2 };
-enum class ViscoKind : int { Artificial = 1, Laminar = 3 };
+enum class ViscoKind : int { Artificial = 1, LaminarSps = 2, Laminar = 3 };
 enum class DiffusionKind : int { None = 0, Molteni = 1, Fourtakas = 2, FourtakasFull = 3 };
 enum class BackendKind : int { Cpu = 0, Cuda = 1 };
 

@@ -8,7 +8,14 @@
 namespace shoal {
 
 const char* name_of(KernelKind k) { return k == KernelKind::Wendland ? "WendlandC2" : "CubicSpline"; }
-const char* name_of(ViscoKind k) { return k == ViscoKind::Artificial ? "Artificial (Monaghan1992)" : "Laminar (LoShao2002)"; }
+const char* name_of(ViscoKind k) {
+  switch (k) {
+    case ViscoKind::Artificial: return "Artificial (Monaghan1992)";
+    case ViscoKind::LaminarSps: return "LaminarSPS (LoShao2002, DalrympleRogers2006)";
+    case ViscoKind::Laminar: return "Laminar (LoShao2002)";
+  }
+  return "?";
+}
 const char* name_of(DiffusionKind k) {
   switch (k) {
     case DiffusionKind::None: return "none";
@@ -120,7 +127,7 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   if (f.rho_out_min >= f.rho_out_max) fail("RhopOutMin", "must be below RhopOutMax");
   if (c.rho0 <= f.rho_out_min || c.rho0 >= f.rho_out_max)
     fail("rho0", "rho0 must lie inside [RhopOutMin, RhopOutMax]");
-  if (f.visco == ViscoKind::Laminar && f.visco_value > 1e-2)
+  if (f.visco != ViscoKind::Artificial && f.visco_value > 1e-2)
     fail("Visco", "a laminar viscosity of " + std::to_string(f.visco_value) + " m^2/s is implausible",
          "Visco is the kinematic viscosity nu for laminar viscosity (water: 1e-6)");
 

@@ -8,6 +8,9 @@
 //    C_a = sum_b V_b W_ab (standard deviation over mean, 0 on the initial lattice) is smaller. Measured without
 //    shifting: the lattice tears at the stagnation points and E/E0 is ~80 % below theory.
 //  - Periodicity conserves the particle count, mass and momentum (zero initially; round-off after).
+//  - The SPS turbulence closure (ViscoTreatment=2, shoal/physics/sps.hpp) at Re = 10^4 adds the Smagorinsky
+//    dissipation 2 nu_t S:S, nu_t = (C_s dp)^2 |S|: for this field (|S| = 2 U k |sin kx sin kz|) its domain mean
+//    gives d ln E/dt = -32 (4 / (3 pi))^2 (C_s dp)^2 U k^3 on top of the laminar -4 nu k^2.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +18,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "case/loader.hpp"
 #include "neighbours/cell_list.hpp"
@@ -106,6 +111,55 @@ TEST(TaylorGreen, ShiftingKeepsTheDecayWithinTwoPercentAndTheParticlesRegular) {
   EXPECT_LT(std::abs(shifted.energy_error), 0.02);
   EXPECT_LT(std::abs(shifted.energy_error), std::abs(plain.energy_error));
   EXPECT_LT(shifted.spread, plain.spread);
+}
+
+// Kinetic energy at each output of a run of the shipped case with the given overrides.
+std::vector<std::pair<double, double>> energy_history(const std::vector<std::pair<std::string, std::string>>& set) {
+  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/TaylorGreen2D.xml", set));
+  RunOptions opt;
+  opt.quiet = true;
+  opt.output_without_files = true;
+  std::vector<std::pair<double, double>> history;
+  const double m = sim.setup().constants.mass_fluid;
+  opt.on_output = [&](double t, long, const Particles& p) {
+    double e = 0;
+    for (const auto& u : p.vel) e += 0.5 * m * norm2(Vec3d(u));
+    history.emplace_back(t, e);
+  };
+  const RunSummary s = sim.run(opt);
+  EXPECT_EQ(s.status, "finished") << s.message;
+  return history;
+}
+
+// The SPS closure against its theory: the same run (dp 0.04, Re = 10^4, to t = 1) with laminar viscosity alone
+// and with SPS; their energy ratio E_sps/E_lam against exp(-c int_0^t U dt), c = 32 (4/(3 pi))^2 (C_s dp)^2 k^3,
+// U(t) = sqrt(4 E_lam / M) from the laminar run. The numerical dissipation of the SPH scheme is in both runs
+// and cancels in the ratio. Measured: SPS takes 2.91 % of the energy by t = 1 against 3.16 % predicted (92 %).
+// Tolerance +-20 % of the predicted loss: the SPH stress divergence at 25 particles per wavelength and the
+// interaction with the scheme's own dissipation (the laminar run is itself 8.6 % below its theory at t = 1).
+// DualSPHysics' filter width dp/sqrt(2) would halve the loss and fail.
+TEST(TaylorGreen, SpsTakesTheSmagorinskyDissipation) {
+  const std::vector<std::pair<std::string, std::string>> base = {
+      {"dp", "0.04"}, {"Visco", "1e-4"}, {"TimeOut", "0.1"}};
+  auto with = [&](const char* visco) {
+    auto s = base;
+    s.emplace_back("ViscoTreatment", visco);
+    return energy_history(s);
+  };
+  const auto lam = with("laminar"), sps = with("laminarsps");
+  ASSERT_EQ(lam.size(), sps.size());
+  ASSERT_GE(lam.size(), 10u);
+  const double pi = 3.14159265358979, k = 2 * pi, mass = lam[0].second * 4;  // E0 = M U^2 / 4, U = 1
+  const double c = 32 * std::pow(4 / (3 * pi), 2) * std::pow(0.12 * 0.04, 2) * k * k * k;
+  double integral = 0;
+  for (std::size_t i = 1; i < lam.size(); ++i)
+    integral += 0.5 * (std::sqrt(4 * lam[i - 1].second / mass) + std::sqrt(4 * lam[i].second / mass)) *
+                (lam[i].first - lam[i - 1].first);
+  const double predicted = 1 - std::exp(-c * integral), measured = 1 - sps.back().second / lam.back().second;
+  std::printf("Taylor-Green Re 1e4, dp 0.04, t = %.3f: SPS takes %.3f %% of the energy, theory %.3f %%\n",
+              lam.back().first, 100 * measured, 100 * predicted);
+  EXPECT_NEAR(lam.back().first, 1.0, 2e-3);
+  EXPECT_NEAR(measured, predicted, 0.2 * predicted);
 }
 
 }  // namespace

@@ -4,6 +4,13 @@
 #include <vector>
 
 #include "backends/cpu/forces.hpp"
+#include "shoal/physics/ale.hpp"
+#include "shoal/physics/density_diffusion.hpp"
+#include "shoal/physics/divergence_cleaning.hpp"
+#include "shoal/physics/non_conservative_pressure.hpp"
+#include "shoal/physics/pressure_gradient.hpp"
+#include "shoal/physics/shifting.hpp"
+#include "shoal/physics/viscosity.hpp"
 
 namespace shoal::testing {
 
@@ -13,7 +20,7 @@ struct ParticleArrays {
   std::vector<real> rho, press, drho, inv_rho, psi, dpsi;
   std::vector<std::uint8_t> type;
   std::vector<ShiftAccum> shift;
-  std::vector<Vec3f> shift_disp;     // advanced shifting's displacement (ALE terms)
+  std::vector<Vec3f> adv_shift;      // advanced shifting's displacement (ALE terms)
   std::vector<SurfaceState> surface;  // free-surface state (non-conservative pressure)
   real inv_dt = 1;
   CellList cells;
@@ -29,16 +36,21 @@ struct ParticleArrays {
     vel.assign(n, Vec3f()); ace.assign(n, Vec3f()); rho.assign(n, 1000); press.assign(n, 0); drho.assign(n, 0);
     shift.assign(n, ShiftAccum{});
     psi.assign(n, 0); dpsi.assign(n, 0);
-    shift_disp.assign(n, Vec3f());
+    adv_shift.assign(n, Vec3f());
     surface.assign(n, SurfaceState{});
   }
-  InteractionInput in() {
+  // The arrays as the force loop sees them (1/rho computed here); they are its outputs too.
+  ParticleView in() {
     inv_rho.resize(rho.size());
     for (std::size_t i = 0; i < rho.size(); ++i) inv_rho[i] = real(1) / rho[i];
-    return {std::uint32_t(pos.size()), pos.data(), vel.data(), rho.data(), press.data(), inv_rho.data(), type.data(),
-            psi.data(), shift_disp.data(), inv_dt, surface.data()};
+    ParticleView v;
+    v.n = std::uint32_t(pos.size());
+    v.inv_dt = inv_dt;
+    v.pos = pos.data(); v.vel = vel.data(); v.rho = rho.data(); v.press = press.data(); v.inv_rho = inv_rho.data();
+    v.type = type.data(); v.psi = psi.data(); v.adv_shift = adv_shift.data(); v.surface = surface.data();
+    v.ace = ace.data(); v.drho = drho.data(); v.shift = shift.data(); v.dpsi = dpsi.data();
+    return v;
   }
-  InteractionOutput out() { return {ace.data(), drho.data(), shift.data(), dpsi.data()}; }
 };
 
 // An n x n (x n in 3D) lattice patch of spacing dp from the origin, each particle moved by up to

@@ -17,17 +17,10 @@ namespace {
 using Patch = testing::ParticleArrays;
 constexpr double kDp = 0.01, kH = 1.5 * kDp, kRho0 = 1000, kMass = kRho0 * kDp * kDp;
 
-template <class Ale = NoAleCorrection, class Pressure = SymmetricPressure>
-ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, NoDivergenceCleaning, Ale, Pressure> terms(
-    const Pressure& pressure = Pressure{}) {
-  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, NoDivergenceCleaning, Ale, Pressure> t;
-  t.kernel = WendlandC2(kH, 2);
-  t.viscosity.alpha_c0_h = 0;  // no viscosity: only the terms under test act
-  t.pressure = pressure;
-  t.support2 = real(4 * kH * kH); t.eta2 = real(0.01 * kH * kH);
-  t.mass_fluid = t.mass_bound = real(kMass);
-  t.two_d = true;
-  return t;
+// The pressure term and the others given; viscosity with alpha = 0: only the terms under test act.
+template <class Pressure = SymmetricPressure, class... More>
+auto terms(const Pressure& pressure = Pressure{}, const More&... more) {
+  return make_force_terms(WendlandC2(kH, 2), kH, kMass, kMass, 2, pressure, ArtificialViscosity{}, more...);
 }
 
 // The ALE sums of every particle of p by an all-pairs loop (fluid and wall neighbours; walls unshifted).
@@ -41,7 +34,7 @@ std::vector<AleAccum> ale_sums(const Patch& p) {
       const real d = norm(r);
       if (b == a || d > 2 * kH) continue;
       const real volume_b = real(kMass) / p.rho[b];
-      ale.pair(sums[a], volume_b, p.rho[a], p.rho[b], p.vel[a], p.vel[b], p.shift_disp[a], p.shift_disp[b],
+      ale.add(sums[a], volume_b, p.rho[a], p.rho[b], p.vel[a], p.vel[b], p.adv_shift[a], p.adv_shift[b],
                r * w.grad_factor(d));
     }
   return sums;
@@ -55,7 +48,7 @@ AleCorrection ale_form(bool paired) {
 
 void randomise(Patch& p, unsigned seed) {
   testing::randomise_flow(p, kRho0, seed, [&](std::size_t i, bool fluid, const auto& draw) {
-    p.shift_disp[i] = fluid ? Vec3f(real(1e-4 * draw()), 0, real(1e-4 * draw())) : Vec3f();
+    p.adv_shift[i] = fluid ? Vec3f(real(1e-4 * draw()), 0, real(1e-4 * draw())) : Vec3f();
   });
 }
 
@@ -102,7 +95,7 @@ TEST(AleTerms, BothFormsDiscretiseTheTransportDerivatives) {
     const Vec3d& x = p.pos[i];
     p.vel[i] = Vec3f(real(alpha * x.z), 0, real(beta * x.x));
     p.rho[i] = real(kRho0);
-    p.shift_disp[i] = Vec3f(real(c + lambda * x.x), 0, real(d + mu * x.z));
+    p.adv_shift[i] = Vec3f(real(c + lambda * x.x), 0, real(d + mu * x.z));
   }
   const std::vector<AleAccum> sums = ale_sums(p);
   const double div = lambda + mu;
@@ -117,7 +110,7 @@ TEST(AleTerms, BothFormsDiscretiseTheTransportDerivatives) {
       const AleCorrection ale = ale_form(paired);
       EXPECT_NEAR(ale.density_rate(sums[i], p.rho[i]), 0, 0.02 * kRho0 * std::abs(div)) << "paired " << paired;
       const Vec3f ace = ale.acceleration(sums[i], real(1) / p.rho[i], p.vel[i]);
-      const Vec3f shift = p.shift_disp[i];
+      const Vec3f shift = p.adv_shift[i];
       const double ex = shift.z * alpha, ez = shift.x * beta;
       const double scale = std::max(std::abs(ex), std::abs(ez));
       EXPECT_NEAR(ace.x, ex, 0.02 * scale) << "paired " << paired;
@@ -148,13 +141,13 @@ TEST(AleTerms, PairedFormHasNoZerothOrderErrorAtASurface) {
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     p.rho[i] = real(kRho0);
     p.vel[i] = Vec3f();
-    p.shift_disp[i] = grad_c[i] * real(-0.01 * kH * kH);
-    shift_max = std::max(shift_max, double(norm(p.shift_disp[i])));
+    p.adv_shift[i] = grad_c[i] * real(-0.01 * kH * kH);
+    shift_max = std::max(shift_max, double(norm(p.adv_shift[i])));
   }
   const std::vector<AleAccum> sums = ale_sums(p);
   double worst_seed = 0, worst_paired = 0;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
-    const double expected_seed = 2 * kRho0 * dot(Vec3d(p.shift_disp[i]), Vec3d(grad_c[i]));
+    const double expected_seed = 2 * kRho0 * dot(Vec3d(p.adv_shift[i]), Vec3d(grad_c[i]));
     EXPECT_NEAR(ale_form(false).density_rate(sums[i], p.rho[i]), expected_seed, 1e-4 * std::abs(expected_seed) + 1e-9);
     worst_seed = std::max(worst_seed, std::abs(expected_seed));
     worst_paired = std::max(worst_paired, double(std::abs(ale_form(true).density_rate(sums[i], p.rho[i]))));
@@ -175,26 +168,25 @@ TEST(AleTerms, ForceLoopAddsThemWithTheShiftingVelocity) {
     p.place(std::vector<Vec3d>(p.pos), type);
     randomise(p, 9);
     p.inv_dt = real(1 / 2e-4);
-    compute_forces(terms(), p.cells, p.in(), p.out());
+    compute_forces(terms(), p.cells, p.in());
     const std::vector<Vec3f> ace0 = p.ace;
     const std::vector<real> drho0 = p.drho;
-    auto with_ale = terms<AleCorrection>();
-    with_ale.ale = ale_form(paired);
-    compute_forces(with_ale, p.cells, p.in(), p.out());
+    auto with_ale = terms(SymmetricPressure{}, ale_form(paired));
+    compute_forces(with_ale, p.cells, p.in());
     const std::vector<AleAccum> sums = ale_sums(p);
     double big = 0;
     for (std::size_t i = 0; i < p.pos.size(); ++i)
-      if (p.type[i] == kFluid) big = std::max(big, double(norm(with_ale.ale.acceleration(sums[i], 1 / p.rho[i], p.vel[i]))));
+      if (p.type[i] == kFluid) big = std::max(big, double(norm(with_ale.get<family::Ale>().acceleration(sums[i], 1 / p.rho[i], p.vel[i]))));
     big *= p.inv_dt;
     for (std::size_t i = 0; i < p.pos.size(); ++i) {
       if (p.type[i] != kFluid) {
         EXPECT_EQ(p.drho[i], drho0[i]) << "walls get no ALE terms";
         continue;
       }
-      const Vec3f want = with_ale.ale.acceleration(sums[i], 1 / p.rho[i], p.vel[i]) * p.inv_dt;
+      const Vec3f want = with_ale.get<family::Ale>().acceleration(sums[i], 1 / p.rho[i], p.vel[i]) * p.inv_dt;
       EXPECT_NEAR(p.ace[i].x - ace0[i].x, want.x, 1e-4 * big);
       EXPECT_NEAR(p.ace[i].z - ace0[i].z, want.z, 1e-4 * big);
-      const double want_rho = with_ale.ale.density_rate(sums[i], p.rho[i]) * p.inv_dt;
+      const double want_rho = with_ale.get<family::Ale>().density_rate(sums[i], p.rho[i]) * p.inv_dt;
       // the loop's float total also rounds the continuity term it holds (|drho0| up to ~1e5 here)
       EXPECT_NEAR(p.drho[i] - drho0[i], want_rho, 1e-4 * std::abs(want_rho) + 2.5e-7 * std::abs(drho0[i]) + 1e-3)
           << "paired " << paired;
@@ -218,14 +210,15 @@ TEST(NonConservativePressure, ExactForLinearPressureOnIrregularCloud) {
       p.surface[i].type = p.pos[i].x > 0.25 ? kSurface : kInterior;  // a band that must keep the symmetric form
       p.surface[i].touches_wall = p.pos[i].z < 0.05;                  // and one as if next to a wall
     }
-    compute_forces(terms(), p.cells, p.in(), p.out());
+    compute_forces(terms(), p.cells, p.in());
     const std::vector<Vec3f> symmetric = p.ace;
     NonConservativePressure ncp;
     EXPECT_FALSE(ncp.symmetric_at_walls);  // the default rule
     ncp.symmetric_at_walls = wall_rule;
     const WendlandC2 w(kH, 2);
     ncp.w0 = w.w(0);
-    compute_forces(terms<AleCorrection, NonConservativePressure>(ncp), p.cells, p.in(), p.out());
+    ncp.mass_fluid = real(kMass);
+    compute_forces(terms(ncp, AleCorrection{}), p.cells, p.in());
     const double g = norm(grad) / kRho0;
     int exact = 0, kept = 0, exact_at_wall = 0;
     double worst_symmetric = 0;

@@ -35,13 +35,11 @@ Lattice lattice(int n, double dp, double h, int wall_rows, int moved, Vec3d offs
 }
 
 std::vector<ShiftAccum> run_shift(Lattice& l, int mode, double h, double dp) {
-  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, StandardShifting> t;
-  t.kernel = WendlandC2(h, 2);
-  t.shifting.mode = mode;
-  t.support2 = real(4 * h * h);
-  t.eta2 = real(0.01 * h * h);
-  t.mass_fluid = t.mass_bound = real(1000 * dp * dp);
-  compute_forces(t, l.cells, l.in(), l.out());
+  StandardShifting shifting;
+  shifting.mode = mode;
+  const double mass = 1000 * dp * dp;
+  compute_forces(make_force_terms(WendlandC2(h, 2), h, mass, mass, 2, SymmetricPressure{}, ArtificialViscosity{}, shifting),
+                 l.cells, l.in());
   return l.shift;
 }
 

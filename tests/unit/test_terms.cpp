@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
@@ -21,13 +22,18 @@ Patch make_patch(int n, double dp, int dim, double jitter, unsigned seed, double
   return testing::lattice_patch(n, dp, dim, jitter, seed, h);
 }
 
-template <class K, class V, class D>
-ForceTerms<K, V, D> terms(const K& k, const V& v, const D& d, double h, double mass, int dim) {
-  ForceTerms<K, V, D> t;
-  t.kernel = k; t.viscosity = v; t.diffusion = d;
-  t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
-  t.mass_fluid = t.mass_bound = real(mass);
-  t.two_d = dim == 2;
+// The symmetric pressure gradient and the given terms.
+template <class K, class... Ts>
+auto terms(const K& k, double h, double mass, int dim, const Ts&... ts) {
+  return make_force_terms(k, h, mass, mass, dim, SymmetricPressure{}, ts...);
+}
+
+// A density diffusion term of coefficient delta 2h c0 (and the hydrostatic density of the Fourtakas terms).
+template <class T>
+T diffusion(real delta_2h_c0, const HydrostaticDensity& hydro = HydrostaticDensity()) {
+  T t;
+  t.delta_2h_c0 = delta_2h_c0;
+  if constexpr (!std::is_same_v<T, MolteniColagrossi2009>) t.hydro = hydro;
   return t;
 }
 
@@ -45,9 +51,9 @@ void check_momentum(int dim) {
   }
   ArtificialViscosity av;
   av.alpha_c0_h = real(0.1 * 20 * h);
-  const auto t = terms(K(h, dim), av, Fourtakas2019Full{real(0.1 * 2 * h * 20), HydrostaticDensity(rho0, 9.81, eos.b, 7)},
-                       h, mass, dim);
-  compute_forces(t, p.cells, p.in(), p.out());
+  const auto t = terms(K(h, dim), h, mass, dim, av,
+                       diffusion<Fourtakas2019Full>(real(0.1 * 2 * h * 20), HydrostaticDensity(rho0, 9.81, eos.b, 7)));
+  compute_forces(t, p.cells, p.in());
   double sx = 0, sz = 0, scale = 0;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     sx += mass * p.ace[i].x;
@@ -72,8 +78,8 @@ TEST(PairTerms, ContinuityOfLinearVelocityField) {
     p.vel[i] = Vec3f(real(alpha * p.pos[i].x), 0, 0);
     p.rho[i] = real(rho0);
   }
-  const auto t = terms(WendlandC2(h, 2), ArtificialViscosity{}, NoDiffusion{}, h, rho0 * dp * dp, 2);
-  compute_forces(t, p.cells, p.in(), p.out());
+  const auto t = terms(WendlandC2(h, 2), h, rho0 * dp * dp, 2, ArtificialViscosity{});
+  compute_forces(t, p.cells, p.in());
   int checked = 0;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     const Vec3d& x = p.pos[i];
@@ -101,8 +107,8 @@ TEST(PairTerms, PressureGradientOfHydrostaticField) {
   }
   const WendlandC2 kernel(h, 2);
   const double mass = rho0 * dp * dp;
-  const auto t = terms(kernel, ArtificialViscosity{}, NoDiffusion{}, h, mass, 2);
-  compute_forces(t, p.cells, p.in(), p.out());
+  const auto t = terms(kernel, h, mass, 2, ArtificialViscosity{});
+  compute_forces(t, p.cells, p.in());
   int checked = 0;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     const Vec3d& x = p.pos[i];
@@ -141,15 +147,15 @@ TEST(PairTerms, FourtakasKeepsHydrostaticDensityMolteniDoesNot) {
     p.press[i] = eos.pressure(p.rho[i]);
   }
   const real d = real(0.1 * 2 * h * c0);
-  auto t1 = terms(WendlandC2(h, 2), ArtificialViscosity{}, Fourtakas2019{d, HydrostaticDensity(rho0, g, eos.b, 7)}, h,
-                  rho0 * dp * dp, 2);
-  compute_forces(t1, p.cells, p.in(), p.out());
+  auto t1 = terms(WendlandC2(h, 2), h, rho0 * dp * dp, 2, ArtificialViscosity{},
+                  diffusion<Fourtakas2019>(d, HydrostaticDensity(rho0, g, eos.b, 7)));
+  compute_forces(t1, p.cells, p.in());
   std::vector<real> fourtakas = p.drho;
-  auto t2 = terms(WendlandC2(h, 2), ArtificialViscosity{}, MolteniColagrossi2009{d}, h, rho0 * dp * dp, 2);
-  compute_forces(t2, p.cells, p.in(), p.out());
-  auto t0 = terms(WendlandC2(h, 2), ArtificialViscosity{}, NoDiffusion{}, h, rho0 * dp * dp, 2);
+  auto t2 = terms(WendlandC2(h, 2), h, rho0 * dp * dp, 2, ArtificialViscosity{}, diffusion<MolteniColagrossi2009>(d));
+  compute_forces(t2, p.cells, p.in());
+  auto t0 = terms(WendlandC2(h, 2), h, rho0 * dp * dp, 2, ArtificialViscosity{});
   std::vector<real> molteni = p.drho;
-  compute_forces(t0, p.cells, p.in(), p.out());  // continuity alone (zero here: u = 0)
+  compute_forces(t0, p.cells, p.in());  // continuity alone (zero here: u = 0)
   double f_sum = 0, m_sum = 0;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     const Vec3d& x = p.pos[i];
@@ -174,10 +180,10 @@ TEST(PairTerms, ArtificialViscosityOnlyForApproachingPairs) {
   ArtificialViscosity av;
   av.alpha_c0_h = 1;
   const Vec3f r(1, 0, 0), grad(-1, 0, 0);
-  EXPECT_EQ(norm(av.pair(r, 1.01f, Vec3f(1, 0, 0), 1000, 1000, 1, grad, false)), 0.0f);  // separating
-  EXPECT_GT(norm(av.pair(r, 1.01f, Vec3f(-1, 0, 0), 1000, 1000, 1, grad, false)), 0.0f);
+  EXPECT_EQ(norm(av.acceleration(r, 1.01f, Vec3f(1, 0, 0), 1000, 1000, 1, grad, false)), 0.0f);  // separating
+  EXPECT_GT(norm(av.acceleration(r, 1.01f, Vec3f(-1, 0, 0), 1000, 1000, 1, grad, false)), 0.0f);
   av.bound_factor = 0;
-  EXPECT_EQ(norm(av.pair(r, 1.01f, Vec3f(-1, 0, 0), 1000, 1000, 1, grad, true)), 0.0f);
+  EXPECT_EQ(norm(av.acceleration(r, 1.01f, Vec3f(-1, 0, 0), 1000, 1000, 1, grad, true)), 0.0f);
 }
 
 TEST(Eos, TaitInverse) {
@@ -227,13 +233,9 @@ struct Exchange {
 };
 
 Exchange cleaning_exchange(Patch& p, double h, double mass, double c0) {
-  ForceTerms<WendlandC2, ArtificialViscosity, NoDiffusion, NoShifting, DivergenceCleaning> t;
-  t.kernel = WendlandC2(h, 2);
-  t.support2 = real(4 * h * h); t.eta2 = real(0.01 * h * h);
-  t.mass_fluid = t.mass_bound = real(mass);
-  t.two_d = true;
-  t.cleaning.c0sq = real(c0 * c0); t.cleaning.kappa = 20; t.cleaning.inv_h = real(1 / h);
-  compute_forces(t, p.cells, p.in(), p.out());
+  DivergenceCleaning cleaning;
+  cleaning.c0sq = real(c0 * c0); cleaning.kappa = 20; cleaning.inv_h = real(1 / h);
+  compute_forces(terms(WendlandC2(h, 2), h, mass, 2, ArtificialViscosity{}, cleaning), p.cells, p.in());
   Exchange e;
   for (std::size_t i = 0; i < p.pos.size(); ++i) {
     if (p.type[i] != kFluid) continue;

@@ -43,6 +43,7 @@
 //   form 2:  d rho/dt += dm,                 d u/dt += dM / rho_a.
 #pragma once
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/term.hpp"
 
 namespace shoal {
 
@@ -51,18 +52,43 @@ struct AleAccum {
   Vec3f dmom;
 };
 
-struct NoAleCorrection {
-  static constexpr bool active = false;
-  static constexpr const char* name = "";
-};
-
-struct AleCorrection {
-  static constexpr bool active = true;
+struct AleCorrection : TermBase {
+  using Family = family::Ale;
   static constexpr const char* name = "AleAntuono2021";
+  using Sums = AleAccum;
+  struct Own {
+    Vec3f shift;  // advanced shifting's displacement of a in this step (in.adv_shift)
+  };
   bool paired = false;  // form 2 (see above); false: form 1, the seed's
 
+  template <class Setup>
+  static bool chosen(const Setup& s) { return s.formulation.advanced_shifting() && s.formulation.shift_adv_ale; }
+  template <class Setup, class Kernel>
+  static AleCorrection build(const Setup& s, const Kernel&) {
+    AleCorrection t;
+    t.paired = s.formulation.shift_adv_ale_paired;
+    return t;
+  }
+  // Advanced shifting's own pass makes the displacements; standard shifting's sums cannot run beside it.
+  template <class List>
+  static constexpr bool fits() { return !List::template has<family::Shifting>; }
+  template <class C>
+  SHOAL_HD void load(const C& c, const PairSide& a, Own& own) const { own.shift = c.in.adv_shift[a.index]; }
+  // The sums hold displacements (walls carry a zero one): 1/dt in finish makes them velocities.
+  template <class C>
+  SHOAL_PAIR void pair(const C& c, const PairSide& a, const Own& own, const Pair& p, Sums& s, Vec3f&) const {
+    add(s, p.volume_b, a.rho, p.rho_b, a.vel, p.vel_b, own.shift, c.in.adv_shift[p.b], p.grad_w);
+  }
+  template <class C>
+  SHOAL_HD void finish(const C& c, const PairSide& a, const Own&, const Sums& s, const CoreSums&,
+                       PairResult& out) const {
+    if (!a.fluid) return;
+    out.ace += acceleration(s, a.inv_rho, a.vel) * c.in.inv_dt;
+    out.drho += density_rate(s, a.rho) * c.in.inv_dt;
+  }
+
   // shift_a, shift_b: the shifting velocities û (zero for a wall b).
-  SHOAL_PAIR void pair(AleAccum& s, real volume_b, real rho_a, real rho_b, const Vec3f& vel_a, const Vec3f& vel_b,
+  SHOAL_PAIR void add(AleAccum& s, real volume_b, real rho_a, real rho_b, const Vec3f& vel_a, const Vec3f& vel_b,
                        const Vec3f& shift_a, const Vec3f& shift_b, const Vec3f& grad_w) const {
     const real fb = volume_b * dot(shift_b, grad_w);
     s.s_a += volume_b * dot(shift_a, grad_w);

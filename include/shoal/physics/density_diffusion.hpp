@@ -15,7 +15,10 @@
 // This is the paper's formula to float round-off (pow() in float would lose ~3 digits of rho^H to the
 // cancellation in (1+x)^(1/gamma) - 1) and it avoids a pow per pair.
 #pragma once
+#include <cmath>
+
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/term.hpp"
 
 namespace shoal {
 
@@ -25,19 +28,43 @@ struct DiffusionAccum {
   bool discard = false;
 };
 
-struct NoDiffusion {
-  static constexpr bool active = false;
-  static constexpr const char* name = "none";
-  SHOAL_PAIR void pair(DiffusionAccum&, real, real, real, real, real, real, bool) const {}
+SHOAL_HD inline real diffusion_result(const DiffusionAccum& acc) { return acc.discard ? real(0) : acc.sum; }
+
+// The hooks (term.hpp) of every diffusion term T: DensityDT = T::kind; its d rho/dt part for fluid particles.
+template <class T>
+struct DiffusionTerm : TermBase {
+  using Family = family::Diffusion;
+  using Sums = DiffusionAccum;
+  real delta_2h_c0 = 0;  // delta 2h c0 (DensityDTvalue = delta)
+  template <class Setup>
+  static bool chosen(const Setup& s) { return int(s.formulation.diffusion) == T::kind; }
+  template <class Setup, class Kernel>
+  static T build(const Setup& s, const Kernel&) {
+    T t;
+    t.delta_2h_c0 = real(s.formulation.diffusion_delta * 2.0 * s.constants.h * s.constants.c0);
+    t.setup_more(s);
+    return t;
+  }
+  template <class Setup>
+  void setup_more(const Setup&) {}
+  template <class C, class Own>
+  SHOAL_PAIR void pair(const C&, const PairSide& a, const Own&, const Pair& p, Sums& s, Vec3f&) const {
+    static_cast<const T*>(this)->add(s, a.rho, p.rho_b, p.volume_b, dot(p.r, p.grad_w) * p.inv_r2_eta2, p.r.z,
+                                     p.wall_b);
+  }
+  template <class C, class Own>
+  SHOAL_HD void finish(const C&, const PairSide& a, const Own&, const Sums& s, const CoreSums&,
+                       PairResult& out) const {
+    if (a.fluid) out.drho += diffusion_result(s);
+  }
 };
 
-struct MolteniColagrossi2009 {
-  static constexpr bool active = true;
+struct MolteniColagrossi2009 : DiffusionTerm<MolteniColagrossi2009> {
+  static constexpr int kind = 1;
   static constexpr const char* name = "MolteniColagrossi2009";
-  real delta_2h_c0 = 0;
   // r_dot_gradw_over = (x_ab . grad W) / (r^2 + eta^2); dz = z_a - z_b.
-  SHOAL_PAIR void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real,
-                       real, bool wall_b) const {
+  SHOAL_PAIR void add(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real,
+                      bool wall_b) const {
     if (wall_b) { acc.discard = true; return; }
     acc.sum += delta_2h_c0 * (rho_a - rho_b) * volume_b * r_dot_gradw_over;
   }
@@ -56,24 +83,26 @@ struct HydrostaticDensity {
 };
 
 template <bool kInnerOnly>
-struct FourtakasTerm {
-  static constexpr bool active = true;
+struct FourtakasTerm : DiffusionTerm<FourtakasTerm<kInnerOnly>> {
+  static constexpr int kind = kInnerOnly ? 2 : 3;
   static constexpr const char* name = kInnerOnly ? "Fourtakas2019" : "Fourtakas2019Full";
-  real delta_2h_c0 = 0;
   HydrostaticDensity hydro;
-  SHOAL_PAIR void pair(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real dz,
-                       real, bool wall_b) const {
+  template <class Setup>
+  void setup_more(const Setup& s) {
+    const auto& c = s.constants;
+    hydro = HydrostaticDensity(c.rho0, std::abs(c.gravity.z), c.b, c.gamma);
+  }
+  SHOAL_PAIR void add(DiffusionAccum& acc, real rho_a, real rho_b, real volume_b, real r_dot_gradw_over, real dz,
+                      bool wall_b) const {
     if (wall_b) {
       if (kInnerOnly) acc.discard = true;
       return;
     }
-    acc.sum += delta_2h_c0 * ((rho_a - rho_b) + hydro.difference(dz)) * volume_b * r_dot_gradw_over;
+    acc.sum += this->delta_2h_c0 * ((rho_a - rho_b) + hydro.difference(dz)) * volume_b * r_dot_gradw_over;
   }
 };
 
 using Fourtakas2019 = FourtakasTerm<true>;
 using Fourtakas2019Full = FourtakasTerm<false>;
-
-SHOAL_HD inline real diffusion_result(const DiffusionAccum& acc) { return acc.discard ? real(0) : acc.sum; }
 
 }  // namespace shoal

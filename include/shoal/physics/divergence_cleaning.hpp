@@ -33,22 +33,50 @@
 #include <cmath>
 
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/term.hpp"
 
 namespace shoal {
 
-struct NoDivergenceCleaning {
-  static constexpr bool active = false;
-  static constexpr const char* name = "none";
-};
-
-struct DivergenceCleaning {
-  static constexpr bool active = true;
+struct DivergenceCleaning : TermBase {
+  using Family = family::Cleaning;
   static constexpr const char* name = "DivCleanFourtakas2025";
   real c0sq = 0, kappa = 0, inv_h = 0, floor_speed = 0;  // floor_speed = sigma c0
+  struct Own {
+    real psi = 0;
+  };
+
+  template <class Setup>
+  static bool chosen(const Setup& s) { return s.formulation.divergence_cleaning(); }
+  template <class Setup, class Kernel>
+  static DivergenceCleaning build(const Setup& s, const Kernel&) {
+    DivergenceCleaning t;
+    t.c0sq = real(s.constants.c0 * s.constants.c0);
+    t.kappa = real(s.formulation.div_clean_kp);
+    t.floor_speed = real(s.formulation.div_clean_sigma * s.constants.c0);
+    t.inv_h = real(1.0 / s.constants.h);
+    return t;
+  }
+  template <class C>
+  SHOAL_HD void load(const C& c, const PairSide& a, Own& own) const { own.psi = c.in.psi[a.index]; }
+  template <class C, class Sums>
+  SHOAL_PAIR void pair(const C& c, const PairSide& a, const Own& own, const Pair& p, Sums&, Vec3f& ace) const {
+    ace += acceleration(own.psi, c.in.psi[p.b], p.mass_b, a.inv_rho, p.inv_rho_b, p.grad_w, p.wall_b);
+  }
+  // d psi/dt of every particle (0 for walls) and the damping speed the time step needs.
+  template <class C, class Sums>
+  SHOAL_HD void finish(const C& c, const PairSide& a, const Own& own, const Sums&, const CoreSums& core,
+                       PairResult& out) const {
+    real dpsi = 0;
+    if (a.fluid) {
+      out.clean_speed = local_speed(a.press, a.inv_rho);
+      dpsi = rate(core.div_sum, own.psi, out.clean_speed);
+    }
+    c.in.dpsi[a.index] = dpsi;
+  }
 
   // Pair acceleration of fluid particle a: -m_b (psi_a / rho_b + psi_b / rho_a) grad_a W_ab.
-  SHOAL_PAIR Vec3f pair(real psi_a, real psi_b, real mass_b, real inv_rho_a, real inv_rho_b, const Vec3f& grad_w,
-                        bool wall_b) const {
+  SHOAL_PAIR Vec3f acceleration(real psi_a, real psi_b, real mass_b, real inv_rho_a, real inv_rho_b,
+                                const Vec3f& grad_w, bool wall_b) const {
     const real psi_other = wall_b ? real(0) : psi_b;
     return grad_w * (-mass_b * (psi_a * inv_rho_b + psi_other * inv_rho_a));
   }

@@ -28,6 +28,8 @@
 #include "shoal/core/mat3.hpp"
 #include "shoal/core/vec.hpp"
 #include "shoal/physics/free_surface.hpp"
+#include "shoal/physics/pressure_gradient.hpp"
+#include "shoal/physics/term.hpp"
 
 namespace shoal {
 
@@ -39,22 +41,22 @@ struct NcPressureAccum {
   real shepard = 0;  // sum_b V_b W_ab, without a's own term
 };
 
-struct SymmetricPressure {
-  static constexpr bool active = false;
-  static constexpr const char* name = "";
-};
-
-struct NonConservativePressure {
-  static constexpr bool active = true;
+struct NonConservativePressure : TermBase {
+  using Family = family::Pressure;
   static constexpr const char* name = "NcPressureMichel2023";
+  struct Own {
+    bool interior = false;  // the free-surface state admits the difference form (interior(), below)
+  };
+  using Sums = NcPressureAccum;
   real shepard_min = real(0.95);
-  real w0 = 0;  // W(0), for a's own term of the Shepard sum
+  real w0 = 0;          // W(0), for a's own term of the Shepard sum
+  real mass_fluid = 0;  // with 1/rho_a, a's own volume in that sum
   bool two_d = true;
   bool symmetric_at_walls = false;  // the wall rule (above), ShiftAdvNCPressWalls=symmetric
 
   // x_ab = x_a - x_b, grad_w = grad_factor * x_ab; symmetric_term: the symmetric pair acceleration of the
   // pressure of b on a.
-  SHOAL_PAIR void pair(NcPressureAccum& s, const Vec3f& symmetric_term, real volume_b, real press_a, real press_b,
+  SHOAL_PAIR void add(NcPressureAccum& s, const Vec3f& symmetric_term, real volume_b, real press_a, real press_b,
                        const Vec3f& grad_w, const Vec3f& x_ab, real w_ab) const {
     s.symmetric += symmetric_term;
     s.difference += grad_w * (volume_b * (press_b - press_a));
@@ -62,6 +64,33 @@ struct NonConservativePressure {
     s.lxx += g.x * x_ab.x; s.lxz += g.x * x_ab.z; s.lzz += g.z * x_ab.z;
     if (!two_d) { s.lyy += g.y * x_ab.y; s.lxy += g.x * x_ab.y; s.lyz += g.y * x_ab.z; }
     s.shepard += volume_b * w_ab;
+  }
+
+  // The term's hooks (term.hpp): chosen with advanced shifting, its ALE terms and ShiftAdvNCPress=1.
+  template <class Setup>
+  static bool chosen(const Setup& s) { return !SymmetricPressure::chosen(s); }
+  template <class Setup, class Kernel>
+  static NonConservativePressure build(const Setup& s, const Kernel& w) {
+    NonConservativePressure t;
+    t.w0 = w.w(real(0));
+    t.mass_fluid = real(s.constants.mass_fluid);
+    t.two_d = s.constants.dim == 2;
+    t.symmetric_at_walls = s.formulation.ncpress_symmetric_at_walls;
+    return t;
+  }
+  template <class List>
+  static constexpr bool fits() { return List::template has<family::Ale>; }  // (it needs the free-surface pass)
+  template <class C>
+  SHOAL_HD void load(const C& c, const PairSide& a, Own& own) const { own.interior = interior(c.in.surface[a.index]); }
+  template <class C>
+  SHOAL_PAIR void pair(const C& c, const PairSide& a, const Own&, const Pair& p, Sums& s, Vec3f&) const {
+    add(s, p.grad_w * (-p.mass_b * pressure_gradient::pair_coef(c.kernel, a, p)), p.volume_b, a.press, p.press_b,
+        p.grad_w, p.r, c.kernel.w(p.dist));
+  }
+  template <class C>
+  SHOAL_HD void finish(const C&, const PairSide& a, const Own& own, const Sums& s, const CoreSums&,
+                       PairResult& out) const {
+    if (a.fluid) out.ace += acceleration(s, own.interior, mass_fluid * a.inv_rho, a.inv_rho);
   }
 
   SHOAL_HD Mat3f matrix(const NcPressureAccum& s) const {

@@ -13,6 +13,7 @@
 // moving walls count like fluid), 3 full (walls count like fluid). Shifting=4 (advanced) is its own issue.
 #pragma once
 #include "shoal/core/vec.hpp"
+#include "shoal/physics/term.hpp"
 
 namespace shoal {
 
@@ -26,19 +27,32 @@ struct ShiftAccum {
   bool cancel = false;
 };
 
-struct NoShifting {
-  static constexpr bool active = false;
-  static constexpr const char* name = "none";
-  SHOAL_PAIR void pair(ShiftAccum&, real, const Vec3f&, real, bool, bool) const {}
-};
-
-struct StandardShifting {
-  static constexpr bool active = true;
+// The force loop's part of standard shifting: its sums, stored per particle (in.shift) for the step's update.
+struct StandardShifting : TermBase {
+  using Family = family::Shifting;
   static constexpr const char* name = "StandardShifting";
+  using Sums = ShiftAccum;
   int mode = 3;  // 1 ignore walls, 2 ignore fixed walls, 3 full
 
+  template <class Setup>
+  static bool chosen(const Setup& s) { return s.formulation.shifting >= 1 && s.formulation.shifting <= 3; }
+  template <class Setup, class Kernel>
+  static StandardShifting build(const Setup& s, const Kernel&) {
+    StandardShifting t;
+    t.mode = s.formulation.shifting;
+    return t;
+  }
+  template <class C, class Own>
+  SHOAL_PAIR void pair(const C&, const PairSide&, const Own&, const Pair& p, Sums& s, Vec3f&) const {
+    add(s, p.volume_b, p.grad_w, dot(p.r, p.grad_w), p.wall_b, p.fixed_b);
+  }
+  template <class C, class Own>
+  SHOAL_HD void finish(const C& c, const PairSide& a, const Own&, const Sums& s, const CoreSums&, PairResult&) const {
+    c.in.shift[a.index] = s;
+  }
+
   // r_dot_gradw = x_ab . grad_a W_ab; wall_b / fixed_b describe the neighbour.
-  SHOAL_PAIR void pair(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
+  SHOAL_PAIR void add(ShiftAccum& acc, real volume_b, const Vec3f& grad_w, real r_dot_gradw, bool wall_b,
                        bool fixed_b) const {
     acc.div_r += position_divergence_pair(volume_b, r_dot_gradw);
     if (wall_b) {

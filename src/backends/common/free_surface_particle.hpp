@@ -28,13 +28,13 @@ struct NeighbourCells {
   const std::uint32_t* begin = nullptr;
 };
 
-SHOAL_HD inline real surface_volume(const SurfaceParams& p, const InteractionInput& in, std::uint32_t b) {
+SHOAL_HD inline real surface_volume(const SurfaceParams& p, const ParticleView& in, std::uint32_t b) {
   return (in.type[b] == kFluid ? p.mass_fluid : p.mass_bound) * in.inv_rho[b];
 }
 
 template <class Kernel>
 SHOAL_HD inline SurfaceState surface_classify(const Kernel& w, const SurfaceParams& p, const NeighbourCells& cells,
-                                              const InteractionInput& in, std::uint32_t a) {
+                                              const ParticleView& in, std::uint32_t a) {
   SurfaceState s;
   if (in.type[a] != kFluid) { s.type = kInterior; return s; }
   SurfaceSums sums;
@@ -60,7 +60,7 @@ SHOAL_HD inline SurfaceState surface_classify(const Kernel& w, const SurfacePara
 
 // The type of a after the scan-region test (state: the results of surface_classify for every particle).
 SHOAL_HD inline std::uint8_t surface_scan(const SurfaceParams& p, const NeighbourCells& cells,
-                                          const InteractionInput& in, const SurfaceState* state, std::uint32_t a) {
+                                          const ParticleView& in, const SurfaceState* state, std::uint32_t a) {
   if (state[a].type != kSurface) return state[a].type;
   const Vec3f nrm = state[a].normal;
   bool occupied = false;
@@ -80,7 +80,7 @@ SHOAL_HD inline std::uint8_t surface_scan(const SurfaceParams& p, const Neighbou
 // Final state of a from the classified states and the types after the scan.
 template <class Kernel>
 SHOAL_HD inline SurfaceState surface_smooth(const Kernel& w, const SurfaceParams& p, const NeighbourCells& cells,
-                                            const InteractionInput& in, const SurfaceState* state,
+                                            const ParticleView& in, const SurfaceState* state,
                                             const std::uint8_t* type, std::uint32_t a) {
   SurfaceState s = state[a];
   if (in.type[a] != kFluid) return s;

@@ -18,6 +18,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -35,26 +36,35 @@ namespace shoal {
 
 template <class Exec>
 struct ForceKernel {
-  using Fn = StepMaxima (*)(Exec&, const void* terms, const InteractionInput&, const InteractionOutput&);
+  using Fn = StepMaxima (*)(Exec&, const void* terms, const ParticleView&);
   std::shared_ptr<void> terms;
   Fn fn = nullptr;
   TermNames names;
-  bool shifting = false, cleaning = false, ale = false, ncpress = false;
+  bool shifting = false, cleaning = false;  // the terms have these fields (FieldNeed)
+  std::string fields;                       // the fields of need Term the terms name
 };
 
+// The force loop, then the terms' pass after it (if any has one).
 template <class Exec, class Terms>
-StepMaxima run_forces(Exec& exec, const void* terms, const InteractionInput& in, const InteractionOutput& out) {
-  return exec.forces(*static_cast<const Terms*>(terms), in, out);
+StepMaxima run_forces(Exec& exec, const void* terms, const ParticleView& in) {
+  const Terms& t = *static_cast<const Terms*>(terms);
+  const StepMaxima m = exec.forces(t, in);
+  if constexpr (Terms::has_after) {
+    const Terms copy = t;
+    const ParticleView v = in;
+    exec.parallel_for(in.n, [=] SHOAL_HD(std::uint32_t i) { after_interaction(copy, v, i); });
+  }
+  return m;
 }
 
 // The one compiled force loop of the setup's formulation (backends/common/term_selection.hpp).
 template <class Exec>
 ForceKernel<Exec> select_forces(const SimulationSetup& s) {
-  return with_force_terms(s, [&](const auto& terms) {
+  return with_force_terms<ForceKernel<Exec>>(s, [&](const auto& terms) {
     using Terms = std::decay_t<decltype(terms)>;
     return ForceKernel<Exec>{std::make_shared<Terms>(terms), &run_forces<Exec, Terms>, term_names(s, terms),
-                             Terms::ShiftingType::active, Terms::CleaningType::active, Terms::AleType::active,
-                             Terms::PressureType::active};
+                             Terms::template has<family::Shifting>, Terms::template has<family::Cleaning>,
+                             Terms::fields()};
   });
 }
 
@@ -75,6 +85,7 @@ class ParticleBackend final : public Backend {
     needs_.verlet = s.formulation.step == StepAlgorithm::Verlet;
     needs_.shifting = forces_.shifting;
     needs_.cleaning = forces_.cleaning;
+    needs_.term_fields = forces_.fields;
     needs_.advanced = s.formulation.advanced_shifting();
     shift_law_ = make_shift_law(s);
     if (needs_.advanced) {
@@ -96,7 +107,7 @@ class ParticleBackend final : public Backend {
     needs_.bodies = body_count_ > 0;
     // Fields this run does not need hold nothing; the step's saved state and pass are made by the step.
     f_.for_each([&](auto& a, const FieldInfo& info) {
-      if (!needs_(info.need) || info.role == FieldRole::StepStart || info.role == FieldRole::StepPass) a.release();
+      if (!needs_(info) || info.role == FieldRole::StepStart || info.role == FieldRole::StepPass) a.release();
     });
     f_.pos.upload(p.pos); f_.vel.upload(p.vel); f_.rho.upload(p.rho); f_.type.upload(p.type); f_.id.upload(p.id);
     if (needs_.bodies) {
@@ -110,10 +121,10 @@ class ParticleBackend final : public Backend {
       else zeroed(f_.psi);
     }
     f_.for_each_copy([&](auto& copy, const auto& original, const FieldInfo& info) {
-      if (info.role == FieldRole::Previous && needs_(info.need)) copy.copy_from(original);
+      if (info.role == FieldRole::Previous && needs_(info)) copy.copy_from(original);
     });
     f_.for_each([&](auto& a, const FieldInfo& info) {
-      if (info.role == FieldRole::Scratch && needs_(info.need)) zeroed(a);
+      if ((info.role == FieldRole::Scratch || info.role == FieldRole::Lagged) && needs_(info)) zeroed(a);
     });
     predicted_ = false;
     exec_.synchronize();
@@ -142,7 +153,7 @@ class ParticleBackend final : public Backend {
   std::size_t memory_bytes() const override {
     std::size_t bytes = order_.bytes() + body_disp_.bytes() + body_vel_.bytes() + zones_.bytes() + exec_.cell_bytes();
     f_.for_each([&](const auto& a, const FieldInfo&) { bytes += a.bytes(); });
-    scratch_.for_each([&](const auto& a) { bytes += a.bytes(); });
+    std::apply([&](const auto&... a) { ((bytes += a.bytes()), ...); }, scratch_);
     return bytes;
   }
 
@@ -172,24 +183,15 @@ class ParticleBackend final : public Backend {
       press[i] = eos.pressure(rho[i]);
       inv_rho[i] = real(1) / rho[i];
     });
-    InteractionInput in{n, f_.pos.data(), f_.vel.data(), rho, press, inv_rho, f_.type.data(),
-                        forces_.cleaning ? f_.psi.data() : nullptr};
-    if (needs_.advanced) {
-      if (surface_pass || f_.adv_shift.size() != n) advanced_shift_pass(in);  // (the latter: a benchmark's)
-      if (forces_.ale) {
-        in.shift_disp = f_.adv_shift.data();
-        in.inv_dt = step_dt_ > 0 ? real(1 / step_dt_) : real(0);
-      }
-      if (forces_.ncpress) in.surface = f_.surface.data();
-    }
-    const InteractionOutput out{f_.ace.data(), f_.drho.data(), forces_.shifting ? f_.shift.data() : nullptr,
-                                forces_.cleaning ? f_.dpsi.data() : nullptr};
-    return forces_.fn(exec_, forces_.terms.get(), in, out);
+    const real inv_dt = step_dt_ > 0 ? real(1 / step_dt_) : real(0);
+    if (needs_.advanced && (surface_pass || f_.adv_shift.size() != n))  // (the latter: a benchmark's)
+      advanced_shift_pass(view_of(f_, n, inv_dt));
+    return forces_.fn(exec_, forces_.terms.get(), view_of(f_, n, inv_dt));
   }
 
   // Advanced shifting: the free-surface pass on the state at t^n (sorted, with its 1/rho) and the displacement
   // the corrector will add.
-  void advanced_shift_pass(const InteractionInput& in) {
+  void advanced_shift_pass(const ParticleView& in) {
     const std::uint32_t n = n_;
     f_.surface.resize(n);
     f_.surface_classified.resize(n);
@@ -213,7 +215,7 @@ class ParticleBackend final : public Backend {
 
   void symplectic_predictor(double dt) override {
     f_.for_each_copy([&](auto& copy, const auto& original, const FieldInfo& info) {
-      if (info.role == FieldRole::StepStart && needs_(info.need)) copy.copy_from(original);
+      if (info.role == FieldRole::StepStart && needs_(info)) copy.copy_from(original);
     });
     const stage::Params p = make_stage_params(setup_, dt);
     const std::uint8_t* type = f_.type.data();
@@ -319,7 +321,7 @@ class ParticleBackend final : public Backend {
     // The others keep their order; the step is over, so its saved state and pass are not carried.
     reorder({FieldRole::State, FieldRole::Previous});
     f_.for_each([&](auto& a, const FieldInfo& info) {
-      if (info.role == FieldRole::Scratch && needs_(info.need)) a.shrink(n_);
+      if (info.role == FieldRole::Scratch && needs_(info)) a.shrink(n_);
     });
     return {};
   }
@@ -362,7 +364,7 @@ class ParticleBackend final : public Backend {
   void rewind_last_step() override {
     const FieldRole saved = needs_.verlet ? FieldRole::Previous : FieldRole::StepStart;
     f_.for_each_copy([&](const auto& copy, auto& original, const FieldInfo& info) {
-      if (info.role == saved && needs_(info.need) && !copy.empty()) original.copy_from(copy);
+      if (info.role == saved && needs_(info) && !copy.empty()) original.copy_from(copy);
     });
     exec_.synchronize();
   }
@@ -391,7 +393,7 @@ class ParticleBackend final : public Backend {
   void gather(Array<T>& a) {
     const std::uint32_t n = std::uint32_t(order_.size());
     const std::uint32_t* order = order_.data();
-    Array<T>& tmp = scratch_.template of<T>();
+    Array<T>& tmp = std::get<Array<T>>(scratch_);
     tmp.resize(n);
     const T* src = a.data();
     T* dst = tmp.data();
@@ -408,28 +410,9 @@ class ParticleBackend final : public Backend {
   }
 
  private:
-  // The reorder scratch, one array per field type: a field is gathered into it and the two are swapped.
-  struct Scratch {
-    Array<Vec3d> d3;
-    Array<Vec3f> f3;
-    Array<real> r32;
-    Array<std::uint8_t> u8;
-    Array<std::uint32_t> u32;
-    Array<SurfaceState> surface;
-    Array<ShiftAccum> shift;
-    template <class T>
-    Array<T>& of() {
-      if constexpr (std::is_same_v<T, Vec3d>) return d3;
-      else if constexpr (std::is_same_v<T, Vec3f>) return f3;
-      else if constexpr (std::is_same_v<T, real>) return r32;
-      else if constexpr (std::is_same_v<T, std::uint8_t>) return u8;
-      else if constexpr (std::is_same_v<T, std::uint32_t>) return u32;
-      else if constexpr (std::is_same_v<T, SurfaceState>) return surface;
-      else return shift;
-    }
-    template <class F>
-    void for_each(F&& f) const { f(d3); f(f3); f(r32); f(u8); f(u32); f(surface); f(shift); }
-  };
+  // The reorder scratch, one array per field type (FieldTypeArrays): a field is gathered into it and the two
+  // are swapped.
+  using Scratch = FieldTypeArrays<Exec::template Array>;
 
   template <class A>
   void zeroed(A& a) {
@@ -438,11 +421,13 @@ class ParticleBackend final : public Backend {
   }
 
   // Gathers every needed field of the given roles with order_ (order_[new] = old index; it may drop particles).
+  // The lagged fields go with the state.
   void reorder(std::initializer_list<FieldRole> roles) {
     f_.for_each([&](auto& a, const FieldInfo& info) {
       bool selected = false;
-      for (FieldRole r : roles) selected = selected || r == info.role;
-      if (selected && needs_(info.need)) gather(a);
+      for (FieldRole r : roles)
+        selected = selected || r == info.role || (r == FieldRole::State && info.role == FieldRole::Lagged);
+      if (selected && needs_(info)) gather(a);
     });
   }
 

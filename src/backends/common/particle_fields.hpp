@@ -11,20 +11,28 @@
 //              predictor and the corrector), put back by a rewind;
 //   step_pass  computed at t^n for the whole step (advanced shifting's free-surface pass): reordered while a
 //              step is open;
+//   lagged     a term's state carried from one interaction to the next (the SPS stress): reordered and kept
+//              like the state, zero at the start of a run (not saved in frames or checkpoints);
 //   scratch    written and read within one interaction or stage: sized with the particles, never reordered.
+// Need Term: allocated when a compiled term names the field in its `fields` (shoal/physics/term.hpp), so a
+// term's own fields are one line here and nothing else.
 // `halo` marks what a neighbour's interaction reads of a particle (an MPI halo copy carries it); `migrate` what a
 // particle carries when it moves to another rank between steps (its state and Verlet's previous state).
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <tuple>
+#include <type_traits>
 
+#include "shoal/core/sym_tensor.hpp"
 #include "shoal/core/vec.hpp"
 #include "shoal/physics/free_surface.hpp"
 #include "shoal/physics/shifting.hpp"
 
 namespace shoal {
 
-enum class FieldRole : std::uint8_t { State, Previous, StepStart, StepPass, Scratch };
+enum class FieldRole : std::uint8_t { State, Previous, StepStart, StepPass, Lagged, Scratch };
 
 enum class FieldNeed : std::uint8_t {
   Always,
@@ -35,6 +43,7 @@ enum class FieldNeed : std::uint8_t {
   Cleaning,          // divergence cleaning (DivCleanKp > 0)
   CleaningSymplectic,
   Advanced,          // advanced shifting (its free-surface pass)
+  Term,              // a compiled term names it (its `fields`)
 };
 
 struct FieldInfo {
@@ -48,6 +57,15 @@ struct FieldInfo {
 // What a run has, for FieldNeed.
 struct FieldNeeds {
   bool bodies = false, verlet = false, shifting = false, cleaning = false, advanced = false;
+  std::string term_fields;  // the fields the compiled terms name, space-separated
+  bool operator()(const FieldInfo& f) const {
+    if (f.need == FieldNeed::Term) return named(f.name);
+    return (*this)(f.need);
+  }
+  bool named(const char* field) const {
+    const std::string padded = " " + term_fields + " ", word = " " + std::string(field) + " ";
+    return padded.find(word) != std::string::npos;
+  }
   bool operator()(FieldNeed n) const {
     switch (n) {
       case FieldNeed::Always: return true;
@@ -58,6 +76,7 @@ struct FieldNeeds {
       case FieldNeed::Cleaning: return cleaning;
       case FieldNeed::CleaningSymplectic: return cleaning && !verlet;
       case FieldNeed::Advanced: return advanced;
+      case FieldNeed::Term: return false;  // by name: operator()(FieldInfo)
     }
     return false;
   }
@@ -89,7 +108,14 @@ struct FieldNeeds {
   X(ShiftAccum, shift, Scratch, Shifting, false, false)                                          \
   X(real, dpsi, Scratch, Cleaning, false, false)                                                 \
   X(SurfaceState, surface_classified, Scratch, Advanced, false, false)                           \
-  X(std::uint8_t, surface_scanned, Scratch, Advanced, false, false)
+  X(std::uint8_t, surface_scanned, Scratch, Advanced, false, false)                              \
+  X(SymTensor3f, sps_tau, Lagged, Term, true, true)      /* SPS stress tau / rho^2 (sps.hpp) */  \
+  X(SymTensor3f, sps_strain, Scratch, Term, false, false) /* SPS strain rate of this interaction */
+
+// Every type a field has (the reorder scratch keeps one array of each); a field of a new type adds it here.
+template <template <class> class Array>
+using FieldTypeArrays = std::tuple<Array<Vec3d>, Array<Vec3f>, Array<real>, Array<std::uint8_t>, Array<std::uint32_t>,
+                                   Array<SurfaceState>, Array<ShiftAccum>, Array<SymTensor3f>>;
 
 // The step-start and previous-step copies of the state: (copy, original).
 #define SHOAL_PARTICLE_FIELD_COPIES(X) \
@@ -146,7 +172,7 @@ struct ParticleArrays {
 inline std::size_t field_bytes_per_particle(const FieldNeeds& needs) {
   std::size_t bytes = 0;
 #define SHOAL_FIELD_BYTES(T, name, role, need, halo, migrate) \
-  if (needs(FieldNeed::need)) bytes += sizeof(T);
+  if (needs(FieldInfo{#name, FieldRole::role, FieldNeed::need, halo, migrate})) bytes += sizeof(T);
   SHOAL_PARTICLE_FIELDS(SHOAL_FIELD_BYTES)
 #undef SHOAL_FIELD_BYTES
   return bytes;

@@ -1,36 +1,32 @@
-// The particle arrays one interaction reads and writes, in cell-sorted order (raw pointers so that the
-// loops carry no container overhead; the CPU backend owns the memory).
+// The particle arrays one interaction or pass reads and writes, in cell-sorted order: a raw pointer to every
+// field of the list (backends/common/particle_fields.hpp; nullptr where the run does not allocate it), so that
+// the loops carry no container overhead and a term reaches any field by its name (in.psi, in.shift, ...)
+// without a backend naming it. The backend owns the memory.
 #pragma once
 #include <cstdint>
 
-#include "shoal/core/vec.hpp"
-#include "shoal/physics/free_surface.hpp"
-#include "shoal/physics/shifting.hpp"
-#include "shoal/physics/time_step.hpp"
+#include "backends/common/particle_fields.hpp"
 
 namespace shoal {
 
-struct InteractionInput {
+struct ParticleView {
   std::uint32_t n = 0;
-  const Vec3d* pos = nullptr;
-  const Vec3f* vel = nullptr;
-  const real* rho = nullptr;
-  const real* press = nullptr;
-  const real* inv_rho = nullptr;  // 1/rho, computed with the pressure (saves two divisions per pair)
-  const std::uint8_t* type = nullptr;
-  const real* psi = nullptr;  // divergence cleaning's psi, only when it is on
-  // Advanced shifting's displacement of this step (walls: zero) and 1/dt, which turns it into the shifting
-  // velocity; only when the ALE terms are on.
-  const Vec3f* shift_disp = nullptr;
-  real inv_dt = 0;
-  const SurfaceState* surface = nullptr;  // the free-surface state, only with non-conservative pressure
+  real inv_dt = 0;  // 1 / dt of the step being taken (the ALE terms turn displacements into velocities with it)
+#define SHOAL_VIEW_FIELD(T, name, role, need, halo, migrate) T* name = nullptr;
+  SHOAL_PARTICLE_FIELDS(SHOAL_VIEW_FIELD)
+#undef SHOAL_VIEW_FIELD
 };
 
-struct InteractionOutput {
-  Vec3f* ace = nullptr;  // SPH acceleration, without gravity
-  real* drho = nullptr;  // d rho / dt
-  ShiftAccum* shift = nullptr;  // only when shifting is on
-  real* dpsi = nullptr;         // d psi / dt, only when divergence cleaning is on
-};
+// The view of a backend's arrays (Array<T>::data()).
+template <class Arrays>
+ParticleView view_of(Arrays& f, std::uint32_t n, real inv_dt) {
+  ParticleView v;
+  v.n = n;
+  v.inv_dt = inv_dt;
+#define SHOAL_VIEW_POINTER(T, name, role, need, halo, migrate) v.name = f.name.size() ? f.name.data() : nullptr;
+  SHOAL_PARTICLE_FIELDS(SHOAL_VIEW_POINTER)
+#undef SHOAL_VIEW_POINTER
+  return v;
+}
 
 }  // namespace shoal

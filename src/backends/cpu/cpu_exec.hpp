@@ -72,12 +72,12 @@ class CpuExec {
   std::size_t cell_bytes() const { return cells_.cell_begin().capacity() * sizeof(std::uint32_t); }
 
   template <class Terms>
-  StepMaxima forces(const Terms& t, const InteractionInput& in, const InteractionOutput& out) {
-    return compute_forces(t, cells_, in, out);
+  StepMaxima forces(const Terms& t, const ParticleView& in) {
+    return compute_forces(t, cells_, in);
   }
 
   template <class Kernel>
-  void surface_pass(const Kernel& w, const SurfaceParams& p, const InteractionInput& in, Array<SurfaceState>& classified,
+  void surface_pass(const Kernel& w, const SurfaceParams& p, const ParticleView& in, Array<SurfaceState>& classified,
                     Array<std::uint8_t>& scanned, Array<SurfaceState>& state) {
     detect_free_surface(w, p, cells_, in, classified.vector(), scanned.vector(), state.vector());
   }

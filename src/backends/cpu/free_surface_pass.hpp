@@ -16,7 +16,7 @@ struct SurfaceScratch {
 
 // classified and type hold the pass's intermediate results (kept by the caller so that no step allocates).
 template <class Kernel>
-void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const InteractionInput& in,
+void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const ParticleView& in,
                          std::vector<SurfaceState>& classified, std::vector<std::uint8_t>& type,
                          std::vector<SurfaceState>& state) {
   const long n = long(in.n);
@@ -33,7 +33,7 @@ void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList
 }
 
 template <class Kernel>
-void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const InteractionInput& in,
+void detect_free_surface(const Kernel& w, const SurfaceParams& p, const CellList& cells, const ParticleView& in,
                          std::vector<SurfaceState>& state, SurfaceScratch& scratch) {
   detect_free_surface(w, p, cells, in, scratch.classified, scratch.type, state);
 }

@@ -14,6 +14,7 @@
 #include "backends/cuda/kernels.cuh"
 #include "measure/gauge_probe.hpp"
 #include "model/setup.hpp"
+#include "shoal/physics/time_step.hpp"
 
 namespace shoal {
 
@@ -52,9 +53,9 @@ class CudaExec {
   std::size_t cell_bytes() const;
 
   template <class Terms>
-  StepMaxima forces(const Terms& t, const InteractionInput& in, const InteractionOutput& out) {
+  StepMaxima forces(const Terms& t, const ParticleView& in) {
     cuda::check(cudaMemsetAsync(counters_.data(), 0, 4 * sizeof(unsigned)), "maxima reset");
-    if (in.n) cuda::forces_kernel<Terms><<<cuda::blocks_for(in.n), cuda::kThreads>>>(t, cells(), in, out, counters_.data());
+    if (in.n) cuda::forces_kernel<Terms><<<cuda::blocks_for(in.n), cuda::kThreads>>>(t, cells(), in, counters_.data());
     cuda::check(cudaGetLastError(), "force kernel");
     unsigned m[4];
     cuda::check(cudaMemcpy(m, counters_.data(), sizeof m, cudaMemcpyDeviceToHost), "step maxima");
@@ -63,7 +64,7 @@ class CudaExec {
   }
 
   template <class Kernel>
-  void surface_pass(const Kernel& w, const SurfaceParams& p, const InteractionInput& in, Array<SurfaceState>& classified,
+  void surface_pass(const Kernel& w, const SurfaceParams& p, const ParticleView& in, Array<SurfaceState>& classified,
                     Array<std::uint8_t>& scanned, Array<SurfaceState>& state) {
     if (in.n == 0) return;
     const NeighbourCells nc = cells();

@@ -2,7 +2,7 @@
 
 namespace shoal::cuda {
 
-__global__ void surface_scan_kernel(SurfaceParams p, NeighbourCells cells, InteractionInput in,
+__global__ void surface_scan_kernel(SurfaceParams p, NeighbourCells cells, ParticleView in,
                                     const SurfaceState* classified, std::uint8_t* type) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a < in.n) type[a] = surface_scan(p, cells, in, classified, a);

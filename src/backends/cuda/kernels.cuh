@@ -22,15 +22,15 @@ __device__ inline void warp_max_to(unsigned* target, float v) {
 }
 
 template <class Terms>
-__global__ void __launch_bounds__(kThreads) forces_kernel(Terms t, NeighbourCells cells, InteractionInput in,
-                                                          InteractionOutput out, unsigned* maxima) {
+__global__ void __launch_bounds__(kThreads) forces_kernel(Terms t, NeighbourCells cells, ParticleView in,
+                                                          unsigned* maxima) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   PairResult r;
-  if (a < in.n) r = interact_particle(t, cells.geo, cells.span, cells.begin, in, out, a);
+  if (a < in.n) r = interact_particle(t, cells.geo, cells.span, cells.begin, in, a);
   warp_max_to(maxima + 0, r.ace_norm);
   warp_max_to(maxima + 1, r.vel_norm);
   warp_max_to(maxima + 2, r.visc_dt);
-  if constexpr (Terms::CleaningType::active) warp_max_to(maxima + 3, r.clean_speed);
+  if constexpr (Terms::template has<family::Cleaning>) warp_max_to(maxima + 3, r.clean_speed);
 }
 
 // f(i) for every i < n: the loops of the particle backend (backends/common/particle_backend.hpp).
@@ -51,17 +51,17 @@ __global__ void scan_kernel(std::uint32_t n, Bad bad, Flag flag, unsigned* count
 
 // The free-surface pass of advanced shifting (backends/common/free_surface_particle.hpp), one kernel per gather.
 template <class Kernel>
-__global__ void surface_classify_kernel(Kernel w, SurfaceParams p, NeighbourCells cells, InteractionInput in,
+__global__ void surface_classify_kernel(Kernel w, SurfaceParams p, NeighbourCells cells, ParticleView in,
                                         SurfaceState* classified) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a < in.n) classified[a] = surface_classify(w, p, cells, in, a);
 }
 
-__global__ void surface_scan_kernel(SurfaceParams p, NeighbourCells cells, InteractionInput in,
+__global__ void surface_scan_kernel(SurfaceParams p, NeighbourCells cells, ParticleView in,
                                     const SurfaceState* classified, std::uint8_t* type);
 
 template <class Kernel>
-__global__ void surface_smooth_kernel(Kernel w, SurfaceParams p, NeighbourCells cells, InteractionInput in,
+__global__ void surface_smooth_kernel(Kernel w, SurfaceParams p, NeighbourCells cells, ParticleView in,
                                       const SurfaceState* classified, const std::uint8_t* type, SurfaceState* state) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   if (a < in.n) state[a] = surface_smooth(w, p, cells, in, classified, type, a);
