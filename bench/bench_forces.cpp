@@ -3,9 +3,10 @@
 //                             Verlet, Wendland, h/dp 1.414, artificial viscosity 0.02, Fourtakas 0.1,
 //                             CFL 0.2, one wall layer) at three resolutions, 1 and 2 threads
 //   bench_forces terms        cost of each term: the force interaction alone, per option
-//   bench_forces ddt-off      the force interaction with DensityDT=none (also built as
-//                             bench_forces_without_ddt_code, where the density-diffusion code is removed
-//                             from the source by the preprocessor: compare the two)
+//   bench_forces off          "a term that is off costs nothing": for each optional family, the force loop the
+//                             registry compiles with the term off against a loop written by hand with no
+//                             such family (whether they are the same type, and both timed, ABAB, best of 5),
+//                             with the term on for scale
 #include <omp.h>
 
 #include <chrono>
@@ -13,8 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "backends/common/term_selection.hpp"
+#include "backends/cpu/forces.hpp"
 #include "case/loader.hpp"
 #include "neighbours/cell_list.hpp"
+#include "solver/setup.hpp"
 #include "solver/simulation.hpp"
 
 using namespace shoal;
@@ -112,14 +116,103 @@ void terms() {
     std::printf("| %s | %.3f | %.3f |\n", variants[v].first.c_str(), 1e3 * best[v], best[v] / best[0]);
 }
 
-void ddt_off() {
-  double best = 1e30;
-  for (int i = 0; i < 3; ++i) best = std::min(best, interaction_time({{"DensityDT", "none"}}, 400));
-#ifdef SHOAL_NO_DENSITY_DIFFUSION_CODE
-  std::printf("ddt-off build-without-ddt-code: %.4f ms per step (best of 3)\n", 1e3 * best);
-#else
-  std::printf("ddt-off DensityDT=none: %.4f ms per step (best of 3)\n", 1e3 * best);
-#endif
+// The force pass alone (EOS excluded) of one compiled formulation on the sorted dam-break particles.
+struct SortedParticles {
+  std::vector<Vec3d> pos;
+  std::vector<Vec3f> vel, ace;
+  std::vector<real> rho, press, inv_rho, drho, psi, dpsi;
+  std::vector<std::uint8_t> type;
+  std::vector<ShiftAccum> shift;
+  CellList cells;
+  ParticleView view() {
+    ParticleView v;
+    v.n = std::uint32_t(pos.size());
+    v.pos = pos.data(); v.vel = vel.data(); v.rho = rho.data(); v.press = press.data(); v.inv_rho = inv_rho.data();
+    v.type = type.data(); v.ace = ace.data(); v.drho = drho.data(); v.shift = shift.data();
+    v.psi = psi.data(); v.dpsi = dpsi.data();
+    return v;
+  }
+};
+
+SortedParticles dam_break_particles(const SimulationSetup& s, const Particles& p) {
+  SortedParticles out;
+  const Constants& c = s.constants;
+  Vec3d lo(1e30, 1e30, 1e30), hi(-1e30, -1e30, -1e30);
+  for (const auto& x : p.pos) {
+    lo = Vec3d(std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z));
+    hi = Vec3d(std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z));
+  }
+  out.cells.configure(lo, hi, c.support(), c.dim, 2);
+  std::vector<std::uint32_t> order;
+  out.cells.build(p.pos, order);
+  const TaitEos eos(c.rho0, c.gamma, c.c0, c.background_pressure);
+  for (auto i : order) {
+    out.pos.push_back(p.pos[i]); out.vel.push_back(p.vel[i]); out.rho.push_back(p.rho[i]); out.type.push_back(p.type[i]);
+    out.press.push_back(eos.pressure(p.rho[i]));
+    out.inv_rho.push_back(real(1) / p.rho[i]);
+  }
+  out.cells.build(out.pos, order);  // the cell list of the sorted positions
+  const std::size_t n = out.pos.size();
+  out.ace.assign(n, Vec3f()); out.drho.assign(n, 0); out.shift.assign(n, ShiftAccum{});
+  out.psi.assign(n, 0); out.dpsi.assign(n, 0);
+  return out;
+}
+
+template <class Terms>
+double force_pass_s(const Terms& t, SortedParticles& p, int repeats) {
+  compute_forces(t, p.cells, p.view());  // warm
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < repeats; ++i) compute_forces(t, p.cells, p.view());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
+}
+
+// f(terms) with the formulation the registry compiles for these overrides of the bench case.
+template <class R, class F>
+R with_registry_terms(const std::vector<std::pair<std::string, std::string>>& set, F&& f) {
+  const SimulationSetup s = make_setup(load_case_from_string(dam_break_case(0.01), "bench.xml", set));
+  return with_force_terms<R>(s, f);
+}
+
+void off_costs_nothing() {
+  const CaseSpec spec = load_case_from_string(dam_break_case(0.01), "bench.xml", {{"DensityDT", "none"}});
+  Simulation sim(spec);
+  SortedParticles p = dam_break_particles(sim.setup(), sim.initial_particles());
+  const auto& c = sim.setup().constants;
+  // The loop written by hand for this case's kernel and viscosity, with no optional family at all.
+  ArtificialViscosity visco;
+  visco.alpha_c0_h = real(sim.setup().formulation.visco_value * c.c0 * c.h);
+  ForceTerms<WendlandC2, SymmetricPressure, ArtificialViscosity> bare;
+  bare.kernel = WendlandC2(c.h, c.dim);
+  bare.terms = make_term_list(SymmetricPressure{}, visco);
+  bare.support2 = real(c.support() * c.support()); bare.eta2 = real(c.eta2());
+  bare.mass_fluid = real(c.mass_fluid); bare.mass_bound = real(c.mass_bound); bare.two_d = c.dim == 2;
+  using Bare = decltype(bare);
+  struct Family {
+    const char* off_name;
+    std::vector<std::pair<std::string, std::string>> off, on;
+  };
+  const std::vector<Family> families = {
+      {"DensityDT=none", {{"DensityDT", "none"}}, {{"DensityDT", "fourtakas"}}},
+      {"Shifting=none", {{"DensityDT", "none"}, {"Shifting", "none"}}, {{"DensityDT", "none"}, {"Shifting", "full"}}},
+      {"DivCleanKp=0", {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}},
+       {{"DensityDT", "none"}, {"StepAlgorithm", "symplectic"}, {"DivCleanKp", "10"}}},
+  };
+  const int repeats = 40, rounds = 5;
+  std::printf("| term off | same loop as no family at all | off: ms per force pass | by hand: ms | ratio off/by hand | "
+              "on: ms |\n|---|---|---|---|---|---|\n");
+  for (const Family& f : families) {
+    const bool same = with_registry_terms<bool>(f.off, [](const auto& t) {
+      return std::is_same_v<std::decay_t<decltype(t)>, Bare>;
+    });
+    double off = 1e30, by_hand = 1e30, on = 1e30;
+    for (int r = 0; r < rounds; ++r) {
+      off = std::min(off, with_registry_terms<double>(f.off, [&](const auto& t) { return force_pass_s(t, p, repeats); }));
+      by_hand = std::min(by_hand, force_pass_s(bare, p, repeats));
+      on = std::min(on, with_registry_terms<double>(f.on, [&](const auto& t) { return force_pass_s(t, p, repeats); }));
+    }
+    std::printf("| %s | %s | %.4f | %.4f | %.3f | %.4f |\n", f.off_name, same ? "yes (the same type)" : "NO", 1e3 * off,
+                1e3 * by_hand, off / by_hand, 1e3 * on);
+  }
 }
 
 }  // namespace
@@ -128,9 +221,9 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "throughput";
   if (mode == "throughput") throughput();
   else if (mode == "terms") terms();
-  else if (mode == "ddt-off") ddt_off();
+  else if (mode == "off") off_costs_nothing();
   else {
-    std::fprintf(stderr, "usage: bench_forces [throughput|terms|ddt-off]\n");
+    std::fprintf(stderr, "usage: bench_forces [throughput|terms|off]\n");
     return 2;
   }
   return 0;

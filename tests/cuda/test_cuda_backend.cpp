@@ -140,7 +140,8 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
       {"dp", "0.02"}, {"StepAlgorithm", "symplectic"}, {"Shifting", "full"}, {"DensityDT", "fourtakas"}};
   int variant = 0;
   for (const auto& extra : std::vector<std::vector<std::pair<std::string, std::string>>>{
-           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}},
+           {}, {{"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}}, {{"ViscoTreatment", "laminarsps"}, {"Visco", "1e-6"}},
+           {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}},
            {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}},
            {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}}}) {
     auto set = common;

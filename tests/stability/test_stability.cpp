@@ -20,7 +20,7 @@
 //    spurious-current bound instead (RMS speed <= 1 % of sqrt(g d)).
 // Formulations: standard (no shifting), Skillen shifting, advanced shifting, standard + divergence cleaning
 // (DivCleanKp = 10), advanced shifting + ALE terms (the seed's form, ShiftAdvALE=1, and the paired form, 2), and
-// each + non-conservative pressure (docs/stability.md). The splash bound of advanced shifting on the plunge
+// each + non-conservative pressure, and laminar + SPS viscosity (ViscoTreatment=2) (docs/stability.md). The splash bound of advanced shifting on the plunge
 // applies to all advanced variants.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -195,6 +195,9 @@ const std::vector<Formulation>& formulations() {
       // the paired form with the NC pressure's default wall treatment (ShiftAdvNCPressWalls=difference, the
       // paper's and DualSPHysics': the free-surface type alone decides; see the still-water check below)
       {"advanced_ale2_ncp", {{"Shifting", "advanced"}, {"ShiftAdvALE", "2"}, {"ShiftAdvNCPress", "1"}}},
+      // laminar viscosity of water with the SPS turbulence closure in place of artificial viscosity
+      // (ViscoTreatment=2, shoal/physics/sps.hpp), the DualSPHysics users' choice for breaking flows
+      {"laminar_sps", {{"ViscoTreatment", "laminarsps"}, {"Visco", "1e-6"}}},
   };
   return f;
 }

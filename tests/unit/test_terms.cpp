@@ -8,6 +8,7 @@
 #include <random>
 #include <type_traits>
 
+#include "backends/common/term_selection.hpp"
 #include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
 #include "shoal/physics/integrators.hpp"
@@ -324,6 +325,24 @@ TEST(TaitEos, BackgroundPressureIsAConstantOffset) {
   const TaitEos plain(1000, 7, 20), shifted(1000, 7, 20, 250);
   for (real rho : {real(990), real(1000), real(1013)}) EXPECT_NEAR(shifted.pressure(rho) - plain.pressure(rho), 250, 1e-2);
   EXPECT_NEAR(shifted.density(0), 1000, 1e-9);
+}
+
+}  // namespace
+}  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// The registry compiles every valid combination of its terms for each kernel: 3 viscosities x 4 diffusions x
+// 2 cleaning x 4 of {pressure, shifting, ALE} (symmetric alone, + standard shifting, + ALE, NC pressure + ALE;
+// the NC pressure needs the ALE terms and the ALE terms exclude standard shifting) = 96, twice.
+TEST(TermRegistry, CompilesTheValidCombinations) {
+  static_assert(kCompiledFormulations == 2 * 3 * 4 * 2 * 4, "the registry's valid combinations changed");
+  std::printf("force loops compiled per backend: %zu\n", kCompiledFormulations);
+  using Bad = ForceTerms<WendlandC2, NonConservativePressure, ArtificialViscosity>;  // NC pressure without ALE
+  EXPECT_FALSE(Bad::valid);
+  using Good = ForceTerms<WendlandC2, NonConservativePressure, ArtificialViscosity, AleCorrection>;
+  EXPECT_TRUE(Good::valid);
 }
 
 }  // namespace
