@@ -75,6 +75,8 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/neighbours/cell_list.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/setup.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/simulation.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/time_stepper.cpp
+  ${CMAKE_SOURCE_DIR}/src/solver/run_files.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/restart.cpp
   ${CMAKE_SOURCE_DIR}/src/backends/cpu/cpu_backend.cpp
   ${CMAKE_SOURCE_DIR}/src/output/atomic_file.cpp

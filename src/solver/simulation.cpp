@@ -10,14 +10,14 @@
 #include <sstream>
 
 #include "case/generate.hpp"
-#include "measure/gauges.hpp"
 #include "case/motion.hpp"
-#include "solver/restart.hpp"
 #include "output/log.hpp"
-#include "solver/checkpoint.hpp"
-#include "output/particle_writer.hpp"
-#include "solver/run_report.hpp"
+#include "model/version.hpp"
 #include "shoal/core/error.hpp"
+#include "solver/checkpoint.hpp"
+#include "solver/restart.hpp"
+#include "solver/run_files.hpp"
+#include "solver/time_stepper.hpp"
 
 namespace shoal {
 
@@ -98,21 +98,52 @@ InteractionTimes Simulation::time_interaction(int repeats) {
 }
 std::size_t Simulation::backend_memory_bytes() const { return backend_->memory_bytes(); }
 
-RunSummary Simulation::run(const RunOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  const Formulation& f = setup_.formulation;
-  const Constants& c = setup_.constants;
-  const RunSettings& rs = setup_.run;
-  const bool files = !opt.out_dir.empty();
-  std::unique_ptr<ParticleWriter> writer;
-  Log log;
-  if (files) {
-    writer = std::make_unique<ParticleWriter>(opt.out_dir);
-    log = Log(opt.out_dir + "/log.txt", opt.quiet, opt.out_dir + "/progress.txt");
-  } else {
-    log = Log("", true);
+// The boundary motions at time t, sent to the backend.
+void Simulation::move_bodies(double t) {
+  if (spec_.motions.empty()) return;
+  std::vector<Vec3d> disp(spec_.motions.size()), vel(spec_.motions.size());
+  for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
+    const BodyState st = evaluate_motion(spec_.motions[b], t);
+    disp[b] = st.displacement;
+    vel[b] = st.velocity;
   }
+  backend_->move_bodies(disp, vel);
+}
+
+// Drops the particles that left the density range or the domain (counted in the summary and logged);
+// throws PhysicsError, with the state rewound to the step before, on a non-finite particle.
+void Simulation::exclude_invalid(RunClock& clock, double dt, RunSummary& s, Log& log, bool newline) {
+  const std::size_t before = excluded_.size();
+  const InvalidParticle bad = backend_->exclude_invalid(clock.t, clock.step, excluded_);
+  for (std::size_t i = before; i < excluded_.size(); ++i) {
+    const auto& e = excluded_[i];
+    (e.reason == ExclusionReason::Density ? s.excluded_density : s.excluded_position)++;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "excluded particle %u (%s) at step %ld, t = %.6f s, x = (%.4f, %.4f, %.4f), rho = %.2f",
+                  e.id, name_of(e.reason), clock.step, clock.t, e.pos.x, e.pos.y, e.pos.z, double(e.rho));
+    if (newline) std::fputs("\n", stderr);
+    log.line(buf);
+  }
+  if (bad.found) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "particle %u has a non-finite state at step %ld, t = %.6f s: x = (%g, %g, %g), u = (%g, %g, %g), rho = %g",
+                  bad.id, clock.step, clock.t, bad.pos.x, bad.pos.y, bad.pos.z, double(bad.vel.x), double(bad.vel.y),
+                  double(bad.vel.z), double(bad.rho));
+    backend_->rewind_last_step();
+    clock.t -= dt;
+    --clock.step;
+    throw PhysicsError(buf);
+  }
+  if (backend_->size() == initial_.size() - s.fluid_initial) throw PhysicsError("every fluid particle has been excluded");
+}
+
+RunSummary Simulation::run(const RunOptions& opt) {
+  using clock_type = std::chrono::steady_clock;
+  const RunSettings& rs = setup_.run;
+  RunFiles out(*this, opt);
+  Log& log = out.log();
   const bool tty = isatty(STDERR_FILENO);
+  const bool newline = tty && !opt.quiet;  // a progress line is on the terminal: end it before a message
 
   RunSummary s;
   s.particles_initial = initial_.size();
@@ -121,11 +152,10 @@ RunSummary Simulation::run(const RunOptions& opt) {
   s.status = "running";
   excluded_.clear();
   Checkpoint resume;
-  const std::string ck_path = checkpoint_path(opt.out_dir);
   if (opt.restart) {
-    if (!files) throw std::logic_error("a restart needs the run directory");
-    resume = read_checkpoint(ck_path);
-    check_restart_matches(resume, ck_path, spec_.params, initial_);
+    if (!out.files()) throw std::logic_error("a restart needs the run directory");
+    resume = read_checkpoint(out.checkpoint_file());
+    check_restart_matches(resume, out.checkpoint_file(), spec_.params, initial_);
     excluded_ = resume.excluded;
     s.dt_min = resume.dt_min > 0 ? resume.dt_min : s.dt_min;
     s.dt_max = resume.dt_max;
@@ -149,164 +179,66 @@ RunSummary Simulation::run(const RunOptions& opt) {
   if (opt.restart) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "restart %d from %s: t = %.6f s, step %ld, %zu particles", s.restarts,
-                  ck_path.c_str(), resume.time, resume.step, backend_->size());
+                  out.checkpoint_file().c_str(), resume.time, resume.step, backend_->size());
     log.line(buf);
   }
-
-  long last_written = opt.restart ? resume.step : -1;  // a checkpoint is always beside a frame of its step
-  const double resume_time = opt.restart ? resume.time : -1;
-  GaugeRecorder gauges(spec_.gauges, c, files ? opt.out_dir : "", resume_time, resume.gauge_next);
-  std::vector<double> gauge_sums;
-  std::vector<Vec3d> body_disp(spec_.motions.size()), body_vel(spec_.motions.size());
-  const auto move_bodies = [&](double t) {
-    if (spec_.motions.empty()) return;
-    for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
-      const BodyState st = evaluate_motion(spec_.motions[b], t);
-      body_disp[b] = st.displacement;
-      body_vel[b] = st.velocity;
-    }
-    backend_->move_bodies(body_disp, body_vel);
-  };
-  const auto sample_gauges = [&](double t) {
-    if (!gauges.due(t)) return;
-    backend_->gauge_sums(gauges.probes(), gauges.context(), gauge_sums);
-    gauges.record(t, gauge_sums);
-  };
+  out.last_written = opt.restart ? resume.step : -1;
+  out.begin(opt.restart ? &resume : nullptr);
   for (const auto& m : spec_.motions)
     for (const auto& w : motion_warnings(m)) log.line(w);
 
-  DiagnosticsRecorder diagnostics(spec_, setup_, files ? opt.out_dir : "", resume_time, resume.diagnostics);
-  if (opt.restart) writer->resume(resume.frames);
-  const auto record_diagnostics = [&](double t, long step) {
-    diagnostics.record(t, step, current_, s.excluded_density, s.excluded_position);
-    s.diagnostics = diagnostics.summary();
-  };
-  const auto start = clock::now();
+  const Formulation& f = setup_.formulation;
+  const auto start = clock_type::now();
   const double wall_before = opt.restart ? resume.wall_s : 0;
-  const auto wall_now = [&] { return wall_before + std::chrono::duration<double>(clock::now() - start).count(); };
-  double t = opt.restart ? resume.time : 0;
-  long step = opt.restart ? resume.step : 0;
-  const double t_begin = t;
-  const long step_begin = step;
+  const auto wall_now = [&] { return wall_before + std::chrono::duration<double>(clock_type::now() - start).count(); };
+  RunClock clock;
+  clock.t = opt.restart ? resume.time : 0;
+  clock.step = opt.restart ? resume.step : 0;
+  const double t_begin = clock.t;
+  const long step_begin = clock.step;
   // The next output time; a restart with another TimeOut counts from the restart time.
   double next_out = rs.time_out;
-  if (opt.restart)
-    next_out = resume.time_out == rs.time_out ? resume.next_out : t + rs.time_out;
-  double dt_next = f.dt_fixed > 0 ? f.dt_fixed : (opt.restart && resume.dt_next > 0 ? resume.dt_next : f.dt_ini);
+  if (opt.restart) next_out = resume.time_out == rs.time_out ? resume.next_out : clock.t + rs.time_out;
+  clock.dt_next = f.dt_fixed > 0 ? f.dt_fixed : (opt.restart && resume.dt_next > 0 ? resume.dt_next : f.dt_ini);
   // Verlet: the backend keeps no state before the checkpoint, so a restart begins with an Euler step (as
   // every VerletSteps-th step is); Symplectic goes on as if never stopped.
-  int verlet_counter = opt.restart ? std::max(f.verlet_steps - 1, 0) : 0;
-
-  const auto save_checkpoint = [&] {
-    Checkpoint ck;
-    ck.time = t; ck.step = step; ck.next_out = next_out; ck.time_out = rs.time_out;
-    ck.gauge_next = gauges.next_time(); ck.dt_next = dt_next;
-    ck.wall_s = wall_now(); ck.dt_min = std::isfinite(s.dt_min) ? s.dt_min : 0; ck.dt_max = s.dt_max;
-    ck.dt_min_hits = s.dt_min_hits;
-    ck.particles_initial = s.particles_initial; ck.fluid_initial = s.fluid_initial;
-    ck.excluded_density = s.excluded_density; ck.excluded_position = s.excluded_position;
-    ck.restarts = s.restarts;
-    ck.diagnostics = s.diagnostics;
-    ck.frames = writer->frame_list();
-    ck.excluded = excluded_;
-    ck.params = physics_parameters(spec_.params);
-    write_checkpoint(ck_path, ck, current_);
-  };
-  const auto write_outputs = [&](double t, long step) {
-    if (!files && !opt.output_without_files) return;
-    last_written = step;
-    backend_->download(current_);
-    record_diagnostics(t, step);
-    if (opt.on_output) opt.on_output(t, step, current_);
-    if (!files) return;
-    writer->write(current_, c, t, step);
-    s.outputs = writer->frames();
-    s.steps = step;
-    s.time = t;
-    s.wall_s = wall_now();
-    write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);
-    write_run_json(opt.out_dir + "/run.json", *this, s);
-    save_checkpoint();
-  };
-  const auto choose_dt = [&](double dt_cfl) {
-    if (f.dt_fixed > 0) return f.dt_fixed;
-    if (!std::isfinite(dt_cfl)) throw PhysicsError("the time step is not finite (NaN velocity or acceleration)");
-    if (dt_cfl < f.dt_min) { ++s.dt_min_hits; return f.dt_min; }
-    return dt_cfl;
-  };
+  clock.verlet_counter = opt.restart ? std::max(f.verlet_steps - 1, 0) : 0;
+  const auto moment = [&] { return RunFiles::Moment{clock, next_out, wall_now}; };
+  const TimeStepper stepper(setup_);
 
   auto last_progress = start;
   bool output_failed = false;
-  move_bodies(t);
+  move_bodies(clock.t);
   try {
     if (!opt.restart) {
-      write_outputs(0, 0);
-      sample_gauges(0);
+      out.output(*backend_, current_, moment(), s, excluded_);
+      out.sample_gauges(*backend_, 0);
     } else {
-      s.outputs = writer->frames();
+      s.outputs = int(resume.frames.size());
     }
-    while (t < rs.time_max * (1 - 1e-12)) {
-      if (opt.max_steps >= 0 && step >= opt.max_steps) break;
+    while (clock.t < rs.time_max * (1 - 1e-12)) {
+      if (opt.max_steps >= 0 && clock.step >= opt.max_steps) break;
       if (opt.stop && *opt.stop) { s.status = "interrupted"; s.exit_code = 3; s.message = "interrupted by signal"; break; }
-      double dt;
-      if (f.step == StepAlgorithm::Symplectic) {
-        dt = dt_next;
-        backend_->begin_step(dt);
-        const StepMaxima pre = backend_->interact();
-        backend_->symplectic_predictor(dt);
-        const StepMaxima cor = backend_->interact();
-        backend_->symplectic_corrector(dt);
-        dt_next = choose_dt(std::min(cfl_time_step(pre, c.h, c.c0, f.cfl), cfl_time_step(cor, c.h, c.c0, f.cfl)));
-      } else {
-        dt = choose_dt(cfl_time_step(backend_->interact(), c.h, c.c0, f.cfl));
-        const bool euler = ++verlet_counter >= f.verlet_steps;
-        if (euler) verlet_counter = 0;
-        backend_->verlet_step(dt, euler);
+      const double dt = stepper.advance(*backend_, clock, s);
+      exclude_invalid(clock, dt, s, log, newline);
+      out.sample_gauges(*backend_, clock.t);
+      move_bodies(clock.t);
+      if (clock.t >= next_out * (1 - 1e-12)) {
+        while (next_out <= clock.t * (1 + 1e-12)) next_out += rs.time_out;
+        out.output(*backend_, current_, moment(), s, excluded_);
       }
-      backend_->apply_damping(dt);
-      t += dt;
-      ++step;
-      s.dt_min = std::min(s.dt_min, dt);
-      s.dt_max = std::max(s.dt_max, dt);
-      const std::size_t before = excluded_.size();
-      const InvalidParticle bad = backend_->exclude_invalid(t, step, excluded_);
-      for (std::size_t i = before; i < excluded_.size(); ++i) {
-        const auto& e = excluded_[i];
-        (e.reason == ExclusionReason::Density ? s.excluded_density : s.excluded_position)++;
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "excluded particle %u (%s) at step %ld, t = %.6f s, x = (%.4f, %.4f, %.4f), rho = %.2f",
-                      e.id, name_of(e.reason), step, t, e.pos.x, e.pos.y, e.pos.z, double(e.rho));
-        if (tty && !opt.quiet) std::fputs("\n", stderr);
-        log.line(buf);
-      }
-      if (bad.found) {
-        char buf[240];
-        std::snprintf(buf, sizeof buf, "particle %u has a non-finite state at step %ld, t = %.6f s: x = (%g, %g, %g), u = (%g, %g, %g), rho = %g",
-                      bad.id, step, t, bad.pos.x, bad.pos.y, bad.pos.z, double(bad.vel.x), double(bad.vel.y),
-                      double(bad.vel.z), double(bad.rho));
-        backend_->rewind_last_step();
-        t -= dt;
-        --step;
-        throw PhysicsError(buf);
-      }
-      if (backend_->size() == initial_.size() - s.fluid_initial)
-        throw PhysicsError("every fluid particle has been excluded");
-      sample_gauges(t);
-      move_bodies(t);
-      if (t >= next_out * (1 - 1e-12)) {
-        while (next_out <= t * (1 + 1e-12)) next_out += rs.time_out;
-        write_outputs(t, step);
-      }
-      const auto now = clock::now();
+      const auto now = clock_type::now();
       // A line after the first step (a slow 3D run shows its rate and ETA at once), then every progress_every_s.
-      if (step == step_begin + 1 || std::chrono::duration<double>(now - last_progress).count() >= opt.progress_every_s) {
+      if (clock.step == step_begin + 1 ||
+          std::chrono::duration<double>(now - last_progress).count() >= opt.progress_every_s) {
         last_progress = now;
         const double wall = std::chrono::duration<double>(now - start).count();  // since this start or restart
-        const double eta = t > t_begin ? wall * (rs.time_max - t) / (t - t_begin) : 0;
-        const double rate = wall > 0 ? (step - step_begin) / wall : 0;
+        const double eta = clock.t > t_begin ? wall * (rs.time_max - clock.t) / (clock.t - t_begin) : 0;
+        const double rate = wall > 0 ? (clock.step - step_begin) / wall : 0;
         char buf[200];
         std::snprintf(buf, sizeof buf, "t = %.4f / %.4f s   step %ld   %.*f steps/s   %zu particles   dt %.2e s   ETA %s",
-                      t, rs.time_max, step, rate < 10 ? 1 : 0, rate, backend_->size(), dt, format_duration(eta).c_str());
+                      clock.t, rs.time_max, clock.step, rate < 10 ? 1 : 0, rate, backend_->size(), dt,
+                      format_duration(eta).c_str());
         log.progress(buf, tty);
       }
     }
@@ -315,7 +247,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
     s.status = "failed";
     s.exit_code = 1;
     s.message = e.what();
-    if (tty && !opt.quiet) std::fputs("\n", stderr);
+    if (newline) std::fputs("\n", stderr);
     log.line(std::string("error: ") + e.what());
   } catch (const OutputError& e) {
     // Disk full or a file-size limit: the last complete frame and checkpoint stay as they were; nothing more is
@@ -324,37 +256,21 @@ RunSummary Simulation::run(const RunOptions& opt) {
     s.exit_code = 1;
     s.message = std::string("output failed: ") + e.what();
     output_failed = true;
-    if (tty && !opt.quiet) std::fputs("\n", stderr);
+    if (newline) std::fputs("\n", stderr);
     log.line("error: " + s.message);
   }
-  s.steps = step;
-  s.time = t;
+  s.steps = clock.step;
+  s.time = clock.t;
   s.wall_s = wall_now();
   backend_->download(current_);
   s.particles_final = current_.size();
   s.fluid_final = current_.count(kFluid);
   if (!std::isfinite(s.dt_min)) s.dt_min = 0;
-  if (output_failed) {
-    try { write_run_json(opt.out_dir + "/run.json", *this, s); } catch (const std::exception&) {}
-  } else if ((files || opt.output_without_files) && last_written != step) {
-    record_diagnostics(t, step);
-  }
-  if (files && !output_failed) {
-    if (s.status != "failed" && last_written != step) writer->write(current_, c, t, step);
-    if (s.status == "failed" && last_written != step) {
-      writer->write(current_, c, t, step);
-      log.line("the state before the failing step is the last output step; excluded.csv and run.json say what happened");
-    }
-    s.outputs = writer->frames();
-    write_excluded_csv(opt.out_dir + "/excluded.csv", excluded_);
-    write_run_json(opt.out_dir + "/run.json", *this, s);
-    // A failed run keeps the checkpoint of its last good output step (restarting at the failure would fail again).
-    if (s.status != "failed") save_checkpoint();
-  }
-  if (tty && !opt.quiet) std::fputs("\n", stderr);
+  out.finish(current_, moment(), s, excluded_, output_failed);
+  if (newline) std::fputs("\n", stderr);
   char buf[200];
   std::snprintf(buf, sizeof buf, "%s: %ld steps, t = %.4f s, %.1f s wall, %.3g particle-steps/s, %zu excluded",
-                s.status.c_str(), step, t, s.wall_s, s.particle_steps_per_s(), excluded_.size());
+                s.status.c_str(), clock.step, clock.t, s.wall_s, s.particle_steps_per_s(), excluded_.size());
   log.line(buf);
   log.keep_progress(buf);
   return s;

@@ -49,6 +49,9 @@ struct RunSummary {
   double particle_steps_per_s() const { return wall_s > 0 ? double(particles_initial) * steps / wall_s : 0; }
 };
 
+struct RunClock;
+class Log;
+
 class Simulation {
  public:
   explicit Simulation(CaseSpec spec);
@@ -63,11 +66,14 @@ class Simulation {
   std::string backend_name() const;
   TermNames terms() const;  // the compiled terms, named from their types
 
+  // The time loop (solver/time_stepper.hpp) with its outputs (solver/run_files.hpp).
   RunSummary run(const RunOptions& options);
   // Benchmarks: uploads the initial particles and times `repeats` interactions (sort, forces) on them.
   InteractionTimes time_interaction(int repeats);
 
  private:
+  void move_bodies(double t);
+  void exclude_invalid(RunClock& clock, double dt, RunSummary& s, Log& log, bool newline);
   CaseSpec spec_;
   SimulationSetup setup_;
   Particles initial_, current_;
