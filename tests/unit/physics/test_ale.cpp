@@ -1,8 +1,6 @@
-// ALE corrective terms (shoal/physics/ale.hpp, Antuono et al. 2021) and the non-conservative pressure
-// gradient (shoal/physics/non_conservative_pressure.hpp, Michel et al. 2023). References: exact properties of
-// the discrete operators (a sum of pair terms antisymmetric in a, b totals zero; the Bonet & Lok corrected
-// difference gradient is exact for a linear field) and the continuous identities the ALE terms discretise,
-// (û . grad) u and û . grad rho.
+// ALE corrective terms (shoal/physics/ale.hpp, Antuono et al. 2021). References: exact properties of the
+// discrete operators (a sum of pair terms antisymmetric in a, b totals zero) and the continuous identities the
+// ALE terms discretise, (û . grad) u and û . grad rho.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,7 +83,7 @@ TEST(AleTerms, SymmetricPartsConserveMassAndMomentum) {
 //   div(rho û) -> rho0 (lambda + mu),  div(û) -> lambda + mu,  d rho/dt (ALE) -> û . grad rho = 0,
 //   d u/dt (ALE) -> (û . grad) u = (û_z alpha, 0, û_x beta).
 // SPH sums of linear fields on a regular lattice at h/dp = 1.5 are within about 1 % (the continuity test of
-// test_terms.cpp); bound 2 % of the expected magnitude. (At uniform number density a density that varies
+// test_continuity.cpp); bound 2 % of the expected magnitude. (At uniform number density a density that varies
 // would not be a fluid state: V_b = m/rho_b would no longer tile the space, and the symmetric sum is not
 // consistent then; that is why the density is uniform here.)
 TEST(AleTerms, BothFormsDiscretiseTheTransportDerivatives) {
@@ -191,61 +189,6 @@ TEST(AleTerms, ForceLoopAddsThemWithTheShiftingVelocity) {
       EXPECT_NEAR(p.drho[i] - drho0[i], want_rho, 1e-4 * std::abs(want_rho) + 2.5e-7 * std::abs(drho0[i]) + 1e-3)
           << "paired " << paired;
     }
-  }
-}
-
-// A linear pressure field P = P0 + G . x on an irregular cloud (lattice jittered by 0.15 dp), uniform density:
-// -grad P / rho = -G / rho0. Particles of type interior whose Shepard sum (computed here, all pairs) exceeds 0.95
-// take the non-conservative form, which is exact to float round-off (bound 1e-4 of |G|/rho0: float sums of ~30
-// terms and a float 2x2 inverse); there the symmetric form is not first-order consistent and misses by more
-// than 1 %. Particles marked as surface, or poorly supported (the cloud's edges), keep the symmetric form: their
-// acceleration equals the symmetric loop's. A band marked as touching a wall takes the difference form under the
-// default rule (ShiftAdvNCPressWalls=difference) and keeps the symmetric one under the wall rule (symmetric).
-TEST(NonConservativePressure, ExactForLinearPressureOnIrregularCloud) {
-  for (const bool wall_rule : {false, true}) {
-    Patch p = testing::lattice_patch(30, kDp, 2, 0.15, 23, kH);
-    const Vec3d grad(3000, 0, -9810);
-    for (std::size_t i = 0; i < p.pos.size(); ++i) {
-      p.press[i] = real(2e4 + dot(grad, p.pos[i]));
-      p.surface[i].type = p.pos[i].x > 0.25 ? kSurface : kInterior;  // a band that must keep the symmetric form
-      p.surface[i].touches_wall = p.pos[i].z < 0.05;                  // and one as if next to a wall
-    }
-    compute_forces(terms(), p.cells, p.in());
-    const std::vector<Vec3f> symmetric = p.ace;
-    NonConservativePressure ncp;
-    EXPECT_FALSE(ncp.symmetric_at_walls);  // the default rule
-    ncp.symmetric_at_walls = wall_rule;
-    const WendlandC2 w(kH, 2);
-    ncp.w0 = w.w(0);
-    ncp.mass_fluid = real(kMass);
-    compute_forces(terms(ncp, AleCorrection{}), p.cells, p.in());
-    const double g = norm(grad) / kRho0;
-    int exact = 0, kept = 0, exact_at_wall = 0;
-    double worst_symmetric = 0;
-    for (std::size_t a = 0; a < p.pos.size(); ++a) {
-      double shepard = kDp * kDp * ncp.w0;
-      for (std::size_t b = 0; b < p.pos.size(); ++b) {
-        const double d = norm(p.pos[a] - p.pos[b]);
-        if (b != a && d <= 2 * kH) shepard += kDp * kDp * w.w(real(d));
-      }
-      const bool wall_keeps = wall_rule && p.surface[a].touches_wall;
-      if (p.surface[a].type == kInterior && !wall_keeps && shepard > 0.95) {
-        EXPECT_NEAR(p.ace[a].x, -grad.x / kRho0, 1e-4 * g) << "wall rule " << wall_rule;
-        EXPECT_NEAR(p.ace[a].z, -grad.z / kRho0, 1e-4 * g) << "wall rule " << wall_rule;
-        worst_symmetric = std::max(worst_symmetric, double(norm(symmetric[a] - Vec3f(grad * (-1 / kRho0)))));
-        ++exact;
-        exact_at_wall += p.surface[a].touches_wall;
-      } else {
-        EXPECT_NEAR(p.ace[a].x, symmetric[a].x, 1e-5 * std::abs(symmetric[a].x) + 1e-5 * g);
-        EXPECT_NEAR(p.ace[a].z, symmetric[a].z, 1e-5 * std::abs(symmetric[a].z) + 1e-5 * g);
-        ++kept;
-      }
-    }
-    EXPECT_GT(exact, 300);
-    EXPECT_GT(kept, 200);
-    EXPECT_GT(worst_symmetric, 0.01 * g);
-    if (wall_rule) EXPECT_EQ(exact_at_wall, 0);
-    else EXPECT_GT(exact_at_wall, 20);
   }
 }
 
