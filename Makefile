@@ -7,7 +7,9 @@ CMAKE_FLAGS ?=
 RUN_DIR ?= runs/PistonWaves
 RUN_TIME ?= 16
 
-.PHONY: setup configure build build-shoal run run-dambreak test test-all bench docs clean
+FUZZ_SECONDS ?= 30
+
+.PHONY: setup configure build build-shoal run run-dambreak test test-all fuzz bench docs clean
 
 setup:
 	@tools/setup.sh
@@ -50,11 +52,18 @@ test:
 	{ cd $(BUILD) && OMP_NUM_THREADS=2 ../$(CTEST) --output-on-failure -LE "slow|cuda" -j 1 2>&1; \
 	  echo "ctest exit $$?"; } | tee $(BUILD)/ctest-output.txt; \
 	rc=$$(tail -1 $(BUILD)/ctest-output.txt | awk '/^ctest exit/ {print $$3}'); \
+	tested=$$(date +%s); \
+	FUZZ_SECONDS=$(FUZZ_SECONDS) tools/fuzz.sh $(BUILD)/shoal || rc=1; \
 	end=$$(date +%s); \
 	.venv/bin/python3 tools/ci_times.py $(BUILD)/ctest-output.txt --build-dir $(BUILD) --ctest $(CTEST) \
 	  --source "the last make test" -o $(BUILD)/ci-times.md || true; \
-	echo "make test: $$((end - start)) s in all (build $$((built - start)) s, tests $$((end - built)) s); budget 1800 s"; \
+	echo "make test: $$((end - start)) s in all (build $$((built - start)) s, tests $$((tested - built)) s, fuzzing $$((end - tested)) s); budget 1800 s"; \
 	exit $${rc:-1}
+
+# The libFuzzer targets (tests/fuzz: the case loader and the checkpoint reader, with ASan + UBSan), FUZZ_SECONDS
+# each; make test runs them for 30 s each.
+fuzz: build-shoal
+	FUZZ_SECONDS=$(FUZZ_SECONDS) tools/fuzz.sh $(BUILD)/shoal
 
 test-all: build
 	cd $(BUILD) && ../$(CTEST) --output-on-failure

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Installs what Shoal needs and is missing; safe to run again (it only installs what is absent).
-#   - Debian packages (compilers' libraries: Eigen, HDF5, TinyXML2, Open MPI, GoogleTest, Benchmark)
+#   - Debian packages (compilers' libraries: Eigen, HDF5, TinyXML2, Open MPI, GoogleTest, Benchmark; clang and
+#     its sanitizer and libFuzzer runtimes for tests/fuzz)
 #   - a Python venv in .venv with CMake >= 3.31.9 (Debian's 3.25 cannot drive nvcc 13), numpy, h5py,
 #     matplotlib, and pyvista/vtk for the offscreen check that the XDMF output opens in VTK.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential git python3-venv libeigen3-dev libhdf5-dev hdf5-tools libopenmpi-dev openmpi-bin
-          libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev
+          libtinyxml2-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-dev
           libegl1 libegl-mesa0 libgl1-mesa-dri libgbm1 libxrender1 libxext6)
 missing=()
 for p in "${packages[@]}"; do

@@ -109,7 +109,11 @@ void for_each_wall_point(const TankSpec& t, double dp, int dim, F f) {
 
 }  // namespace
 
-long lattice_count(double length, double dp) { return long(std::floor(length / dp + 1e-6)); }
+long lattice_count(double length, double dp) {
+  const double n = std::floor(length / dp + 1e-6);
+  if (!(n > 0)) return 0;  // (also NaN)
+  return n < 1e15 ? long(n) : long(1e15);  // a count no machine holds: the memory check refuses it
+}
 
 Particles generate_particles(const CaseSpec& spec, const Constants& c) {
   const int dim = spec.dim;

@@ -14,6 +14,8 @@ namespace shoal {
 
 namespace {
 
+constexpr double kMaxCoordinate = 1e6;  // m: a case beyond 1000 km of the origin is a unit mistake
+
 using tinyxml2::XMLElement;
 
 struct Reader {
@@ -66,7 +68,11 @@ struct Reader {
     while (is >> tok) {
       char* end = nullptr;
       const double x = std::strtod(tok.c_str(), &end);
-      if (*end != '\0') fail(e, std::string("attribute '") + attr + "': '" + text + "' is not a list of numbers");
+      if (*end != '\0' || !std::isfinite(x))
+        fail(e, std::string("attribute '") + attr + "': '" + text + "' is not a list of numbers");
+      if (std::abs(x) > kMaxCoordinate)
+        fail(e, std::string("attribute '") + attr + "': " + tok + " m is beyond +-1e6 m",
+             "write coordinates in metres, within 1000 km of the origin");
       c.push_back(x);
     }
     if (dim == 2 && c.size() == 2) return Vec3d(c[0], 0, c[1]);
@@ -391,25 +397,57 @@ std::pair<std::string, std::string> parse_override(const std::string& arg) {
   return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
+namespace {
+
+constexpr std::size_t kMaxCaseBytes = std::size_t(64) << 20;  // a case file; long series go in their own files
+
+// The line of the first byte that is not UTF-8 (XML's encoding), or 0 when the text is valid.
+int first_bad_utf8_line(const std::string& s) {
+  int line = 1;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '\n') ++line;
+    int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    if (c == 0xC0 || c == 0xC1 || c > 0xF4) extra = -1;  // overlong or beyond U+10FFFF
+    if (extra < 0 || i + std::size_t(extra) >= s.size() + (extra == 0 ? 1 : 0)) return line;
+    for (int k = 1; k <= extra; ++k)
+      if ((static_cast<unsigned char>(s[i + std::size_t(k)]) >> 6) != 0x2) return line;
+    i += std::size_t(extra) + 1;
+  }
+  return 0;
+}
+
+CaseSpec parse_text(const std::string& text, const std::string& name,
+                    const std::vector<std::pair<std::string, std::string>>& overrides) {
+  if (const int line = first_bad_utf8_line(text))
+    throw CaseError(name, line, "", "the file is not UTF-8 text (a byte that UTF-8 does not allow)",
+                    "save the case as UTF-8; names and comments may hold any UTF-8 character");
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw CaseError(name, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorName(),
+                    "check the tags near that line");
+  return parse(doc, name, overrides);
+}
+
+}  // namespace
+
 CaseSpec load_case(const std::string& path, const std::vector<std::pair<std::string, std::string>>& overrides) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw CaseError(path, 0, "", "cannot read the file", "check the path and its permissions");
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw CaseError(path, 0, "", "cannot read the file", "check the path and its permissions");
+  if (std::size_t(size) > kMaxCaseBytes)
+    throw CaseError(path, 0, "", "the file is " + std::to_string(std::size_t(size) >> 20) + " MiB; a case file is at most 64 MiB",
+                    "is it the case file? motion and wave series go in their own files (file=\"...\")");
+  in.seekg(0);
   std::stringstream ss;
   ss << in.rdbuf();
-  tinyxml2::XMLDocument doc;
-  const std::string text = ss.str();
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-    throw CaseError(path, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorName(),
-                    "check the tags near that line");
-  return parse(doc, path, overrides);
+  return parse_text(ss.str(), path, overrides);
 }
 
 CaseSpec load_case_from_string(const std::string& xml, const std::string& name,
                                const std::vector<std::pair<std::string, std::string>>& overrides) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
-    throw CaseError(name, doc.ErrorLineNum(), "", std::string("malformed XML: ") + doc.ErrorName());
-  return parse(doc, name, overrides);
+  return parse_text(xml, name, overrides);
 }
 
 }  // namespace shoal

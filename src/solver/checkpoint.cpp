@@ -58,7 +58,7 @@ class Reader {
   void array(std::vector<T>& v) {
     std::uint64_t n = 0;
     pod(n);
-    check(n * sizeof(T));
+    if (n > (bytes_.size() - at_) / sizeof(T)) check(bytes_.size() - at_ + 1);  // (n * sizeof(T) could overflow)
     v.resize(n);
     take(v.data(), n * sizeof(T));
   }
@@ -72,7 +72,7 @@ class Reader {
   }
   void take(void* dst, std::size_t n) {
     check(n);
-    std::memcpy(dst, bytes_.data() + at_, n);
+    if (n) std::memcpy(dst, bytes_.data() + at_, n);
     at_ += n;
   }
   std::string bytes_, path_;

@@ -207,3 +207,67 @@ TEST(Cli, PhysicsFailureExitsOneWithDiagnostic) {
 }
 
 }  // namespace
+
+namespace {
+
+// kGood with `from` replaced by `to` (the test fails if `from` is not there).
+std::string edited(const std::string& from, const std::string& to) {
+  std::string xml = kGood;
+  const auto at = xml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) xml.replace(at, from.size(), to);
+  return xml;
+}
+
+// The bad-input corpus beyond BadInputsExitTwoWithFileAndLine (issue 29): each kind exits 2 with a message
+// that names the file, the line where there is one, and what to do, and never crashes or hangs. The sizes of
+// kGood: tank 0.2 x 0.2 m, fluid 0.2 x 0.1 m, dp 0.02, domain [-0.5, 0.7] x [-0.5, 0.7].
+TEST(Cli, BadInputCorpusExitsTwoWithTheRightWords) {
+  const std::string fluid = "<fluid min=\"0 0\" max=\"0.200000 0.100000\"/>";
+  std::string deep = edited("<geometry>", "<geometry>" + std::string(20000, ' '));
+  for (int i = 0; i < 20000; ++i) deep += "<a>";
+  const fs::path huge = temp_path("huge.xml");
+  { std::ofstream(huge) << kGood; }
+  fs::resize_file(huge, (std::uintmax_t(64) << 20) + 1);  // sparse: no 64 MiB written
+  const fs::path file_as_dir = temp_path("a_file");
+  { std::ofstream(file_as_dir) << "x"; }
+  const struct { std::string name, args, expect; } cases[] = {
+      {"not-utf8", write_case("u.xml", edited("name=\"", "name=\"\xff\xfe")), "u.xml:1: the file is not UTF-8 text"},
+      {"truncated-utf8", write_case("u2.xml", kGood + "<!-- \xe2\x82 -->"), "is not UTF-8 text"},
+      {"huge-file", huge.string(), "a case file is at most 64 MiB"},
+      {"deep-nesting", write_case("deep.xml", deep), "deep.xml:"},
+      {"nan-parameter", write_case("n.xml", kGood) + " --set TimeMax=nan", "'nan' is not a number"},
+      {"inf-parameter", write_case("i.xml", kGood) + " --set dp=inf", "'inf' is not a number"},
+      {"overflow-parameter", write_case("o.xml", kGood) + " --set hdp=1e400", "'1e400' is not a number"},
+      {"inf-coordinate", write_case("ic.xml", edited(fluid, "<fluid min=\"0 0\" max=\"1e3081 0.1\"/>")),
+       "attribute 'max'"},
+      {"huge-coordinate", write_case("hc.xml", edited(fluid, "<fluid min=\"0 0\" max=\"3e6 0.1\"/>")), "beyond +-1e6 m"},
+      {"fluid-outside-domain", write_case("out.xml", edited(fluid, "<fluid min=\"2 2\" max=\"2.2 2.1\"/>")),
+       "the box lies outside <domain>"},
+      {"zero-volume-box", write_case("z.xml", edited(fluid, "<fluid min=\"0 0\" max=\"0.2 0\"/>")),
+       "max must be greater than min"},
+      {"dp-larger-than-domain", write_case("dp.xml", kGood) + " --set dp=5", "makes no particles"},
+      {"output-is-a-file", "run " + write_case("of.xml", kGood) + " -o " + file_as_dir.string(),
+       "is a file, not a directory"},
+      {"empty-file", write_case("empty.xml", ""), "empty.xml"},
+      {"not-xml", write_case("bin.xml", std::string("\x01\x02\x03", 3)), "bin.xml"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const bool runs = c.args.rfind("run ", 0) == 0;
+    const Result r = shoal((runs ? "" : "check ") + c.args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("terminate"), std::string::npos) << r.err;
+  }
+  fs::remove(huge);
+}
+
+// Overlapping solids are a shape, not a mistake: they load (test_generate.cpp checks they share their particles).
+TEST(Cli, OverlappingSolidsLoad) {
+  const std::string xml = edited("<fluid", "<solid min=\"0.04 0.04\" max=\"0.1 0.08\"/><solid min=\"0.06 0.04\" "
+                                           "max=\"0.14 0.08\"/><fluid");
+  EXPECT_EQ(shoal("check " + write_case("overlap.xml", xml)).code, 0);
+}
+
+}  // namespace

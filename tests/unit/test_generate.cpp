@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "case/generate.hpp"
@@ -143,6 +144,26 @@ TEST(Generate, ClosedTankHasItsLayersOnEverySide) {
   // round(L / dp) = 8, 6, 5 along the faces, plus 2 x 2 layers on each axis
   EXPECT_EQ(walls, std::size_t(12 * 10 * 9 - 8 * 6 * 5));
   EXPECT_EQ(estimate_particle_count(sim.spec(), dp) - double(p.count(kFluid)), double(walls));
+}
+
+}  // namespace
+}  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// Two overlapping solid blocks (and a tank wall they touch) make one set of wall particles: no lattice site
+// holds two (the bad-input corpus, issue 29: overlapping solids are a shape, not an error).
+TEST(Generate, OverlappingSolidsShareTheirParticles) {
+  std::string xml = testing::tank_case_2d(0.2, 0.1, 0.02);
+  xml.replace(xml.find("<fluid"), 6,
+              "<solid min=\"0.04 0.04\" max=\"0.1 0.08\"/><solid min=\"0.06 0.04\" max=\"0.14 0.08\"/><fluid");
+  Simulation sim(load_case_from_string(xml, "overlap.xml"));
+  const Particles& p = sim.initial_particles();
+  std::set<std::tuple<long, long, long>> sites;
+  for (const auto& x : p.pos) sites.insert({std::lround(x.x / 0.01), std::lround(x.y / 0.01), std::lround(x.z / 0.01)});
+  EXPECT_EQ(sites.size(), p.size());
+  EXPECT_GT(p.count(kFixedBound), 0u);
 }
 
 }  // namespace

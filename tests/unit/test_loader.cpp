@@ -233,3 +233,26 @@ TEST(Loader, NonConservativePressureNeedsAdvancedShiftingAndAle) {
 
 }  // namespace
 }  // namespace shoal
+
+namespace shoal {
+namespace {
+
+// Found by tools/fuzz.sh (fuzz_case, 2026-12-21): a coordinate that overflows to inf ("1e3081") was taken and
+// reached the generator's lattice count as inf (undefined behaviour converting it to an integer). Every
+// coordinate must be a finite number within 1e6 m; the error names the attribute.
+TEST(Loader, NonFiniteOrHugeCoordinateIsRefused) {
+  for (const char* bad : {"1e3081", "inf", "nan", "2e6"}) {
+    std::string xml = kGood;
+    const std::string from = "<fluid min=\"0 0\" max=\"0.400000 ";
+    const auto at = xml.find(from);
+    ASSERT_NE(at, std::string::npos) << xml;
+    xml.replace(at, from.size(), std::string("<fluid min=\"0 0\" max=\"") + bad + " ");
+    const std::string e = error_of(xml);
+    SCOPED_TRACE(bad);
+    EXPECT_NE(e.find("bad.xml"), std::string::npos) << e;
+    EXPECT_NE(e.find("attribute 'max'"), std::string::npos) << e;
+  }
+}
+
+}  // namespace
+}  // namespace shoal

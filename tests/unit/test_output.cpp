@@ -140,3 +140,51 @@ TEST(Output, FreeSurfaceFieldsOnlyWhenAskedFor) {
 
 }  // namespace
 }  // namespace shoal
+
+#include "solver/checkpoint.hpp"
+#include "shoal/core/error.hpp"
+
+namespace shoal {
+namespace {
+
+// Found by tools/fuzz.sh (fuzz_checkpoint, 2026-12-21): an array count n with n * sizeof(T) past 2^64 wrapped
+// round the truncation check, and the reader then tried to allocate n elements (std::length_error, not the
+// CaseError that makes `shoal run --restart` exit 2 naming the file). The count of positions of a one-particle
+// checkpoint is set to 2^61 here (2^61 * 24 bytes wraps to 0); the reader must refuse the file by name.
+TEST(Checkpoint, HugeArrayCountIsRefusedByName) {
+  const fs::path dir = fresh_dir("ckpt_count");
+  Checkpoint ck;
+  ck.particles.pos = {Vec3d(0.125, 0, 0.375)};
+  ck.particles.vel = {Vec3f()};
+  ck.particles.rho = {1000};
+  ck.particles.type = {0};
+  ck.particles.id = {0};
+  ck.particles.body = {0};
+  const std::string path = (dir / "checkpoint.bin").string();
+  write_checkpoint(path, ck);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // The positions' count (uint64 1) just before their 24 bytes.
+  const Vec3d p = ck.particles.pos[0];
+  std::string pattern(8, '\0');
+  pattern[0] = 1;
+  pattern.append(reinterpret_cast<const char*>(&p), sizeof p);
+  const auto at = bytes.find(pattern);
+  ASSERT_NE(at, std::string::npos);
+  const std::uint64_t huge = std::uint64_t(1) << 61;
+  bytes.replace(at, 8, reinterpret_cast<const char*>(&huge), 8);
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  try {
+    (void)read_checkpoint(path);
+    ADD_FAILURE() << "a checkpoint with 2^61 positions was read";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace shoal
