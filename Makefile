@@ -9,7 +9,7 @@ RUN_TIME ?= 16
 
 FUZZ_SECONDS ?= 30
 
-.PHONY: setup configure build build-shoal run run-dambreak test test-all fuzz bench docs clean
+.PHONY: setup configure build build-shoal run run-dambreak test test-all fuzz sanitize bench docs clean
 
 setup:
 	@tools/setup.sh
@@ -64,6 +64,19 @@ test:
 # each; make test runs them for 30 s each.
 fuzz: build-shoal
 	FUZZ_SECONDS=$(FUZZ_SECONDS) tools/fuzz.sh $(BUILD)/shoal
+
+# The unit tests and three restart tests (CPU backend) built with AddressSanitizer and UndefinedBehaviorSanitizer
+# (gcc) in build-asan; a report fails the test that made it. Not part of make test yet (its build would take the
+# test budget's margin; docs/reliability.md).
+SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+sanitize: setup
+	@[ -f build-asan/CMakeCache.txt ] || $(CMAKE) -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHOAL_CUDA=OFF \
+	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
+	$(CMAKE) --build build-asan -j $(JOBS) --target shoal test_unit_physics test_unit_cell_list test_unit_loader \
+	  test_unit_generate test_unit_output test_unit_cli test_unit_waves test_unit_diagnostics test_regression_restart
+	cd build-asan && export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 OMP_NUM_THREADS=2 && \
+	  ../$(CTEST) --output-on-failure -j 1 -L unit -E "xdmf_opens_in_vtk|python_tools" && \
+	  ../$(CTEST) --output-on-failure -j 1 -R "^Restart[.](SpsStressComesBack|DivergenceCleaningPsiComesBack|RefusesAnother)"
 
 test-all: build
 	cd $(BUILD) && ../$(CTEST) --output-on-failure

@@ -60,6 +60,11 @@ shoal_test_executable(test_regression_advanced_shifting_slow regression/test_adv
 gtest_discover_tests(test_regression_advanced_shifting_slow TEST_PREFIX "Slow." PROPERTIES LABELS slow
                      DISCOVERY_TIMEOUT 60)
 shoal_slow_sibling(test_regression_advanced_shifting_slow)
+shoal_test(test_regression_kill_anywhere regression regression/test_kill_anywhere.cpp)
+shoal_test_executable(test_regression_kill_anywhere_slow regression/test_kill_anywhere.cpp)
+gtest_discover_tests(test_regression_kill_anywhere_slow TEST_PREFIX "Slow." PROPERTIES LABELS slow
+                     DISCOVERY_TIMEOUT 60)
+shoal_slow_sibling(test_regression_kill_anywhere_slow)
 shoal_test(test_stability stability stability/test_stability.cpp)
 shoal_test(test_regression_piston_ncp slow regression/test_piston_ncp.cpp)
 shoal_test(test_stability_slow slow stability/test_stability.cpp)

@@ -2,6 +2,7 @@
 // output, gauges and checkpoints read.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "shoal/core/vec.hpp"
@@ -26,6 +27,14 @@ struct Particles {
   // Divergence cleaning's psi (m^2/s^2; with DivCleanKp > 0 only, empty otherwise): state of the time
   // loop that output does not show but a restart needs.
   std::vector<real> psi;
+  // The terms' state carried from one interaction to the next (field role Lagged: the SPS stress), as raw bytes
+  // per field name, in the order of the particles: what a checkpoint keeps and a restart uploads (never
+  // written in frames; empty when no compiled term has such a field).
+  struct Lagged {
+    std::string name;
+    std::vector<std::uint8_t> bytes;
+  };
+  std::vector<Lagged> lagged;
 
   std::size_t size() const { return pos.size(); }
   void push(const Vec3d& p, const Vec3f& v, real density, std::uint8_t t, std::uint32_t i, std::uint8_t b = 0) {

@@ -16,7 +16,7 @@ namespace shoal {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'O', 'A', 'L', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the lagged fields (1 is read too: it has none)
 
 // Streams straight into the file (no copy of the particle arrays on the way).
 class Writer {
@@ -135,6 +135,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Partic
   w.pod(std::uint64_t(c.params.size()));
   for (const auto& kv : c.params) { w.text(kv.first); w.text(kv.second); }
   particle_fields(w, particles);
+  w.pod(std::uint64_t(particles.lagged.size()));
+  for (const auto& l : particles.lagged) { w.text(l.name); w.array(l.bytes); }
   out.close();
   if (!out) fail_output(tmp, "error writing " + tmp + " (disk full or file-size limit?)");
   commit_file(tmp, path);
@@ -154,7 +156,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   r.pod(version);
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw CaseError(path, 0, "--restart", "this is not a Shoal checkpoint", "point -o at the run directory");
-  if (version != kVersion)
+  if (version != kVersion && version != 1)
     throw CaseError(path, 0, "--restart",
                     "checkpoint format " + std::to_string(version) + ", this shoal reads " + std::to_string(kVersion),
                     "restart with the shoal version that wrote it, or run the case again");
@@ -181,6 +183,15 @@ Checkpoint read_checkpoint(const std::string& path) {
     c.params.push_back(kv);
   }
   particle_fields(r, c.particles);
+  if (version >= 2) {
+    r.pod(n);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      Particles::Lagged l;
+      r.text(l.name);
+      r.array(l.bytes);
+      c.particles.lagged.push_back(std::move(l));
+    }
+  }
   if (!r.done()) throw CaseError(path, 0, "--restart", "the file has bytes after its end", "run the case again");
   return c;
 }

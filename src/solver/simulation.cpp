@@ -101,13 +101,14 @@ std::size_t Simulation::backend_memory_bytes() const { return backend_->memory_b
 // The boundary motions at time t, sent to the backend.
 void Simulation::move_bodies(double t) {
   if (spec_.motions.empty()) return;
-  std::vector<Vec3d> disp(spec_.motions.size()), vel(spec_.motions.size());
+  body_disp_.resize(spec_.motions.size());
+  body_vel_.resize(spec_.motions.size());
   for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
     const BodyState st = evaluate_motion(spec_.motions[b], t);
-    disp[b] = st.displacement;
-    vel[b] = st.velocity;
+    body_disp_[b] = st.displacement;
+    body_vel_[b] = st.velocity;
   }
-  backend_->move_bodies(disp, vel);
+  backend_->move_bodies(body_disp_, body_vel_);
 }
 
 // Drops the particles that left the density range or the domain (counted in the summary and logged);

@@ -80,6 +80,7 @@ class Simulation {
   std::vector<ExcludedParticle> excluded_;
   std::unique_ptr<Backend> backend_;
   Vec3d grid_min_, grid_max_;
+  std::vector<Vec3d> body_disp_, body_vel_;  // the motions at the current time (move_bodies)
   std::size_t memory_estimate_ = 0;
 };
 

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "case/loader.hpp"
+#include "shoal/core/sym_tensor.hpp"
 #include "solver/checkpoint.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
@@ -165,6 +166,27 @@ TEST(Restart, DivergenceCleaningPsiComesBack) {
   Checkpoint ck = read_checkpoint(checkpoint_path(zero.string()));
   ASSERT_EQ(ck.particles.psi.size(), ck.particles.size());
   std::fill(ck.particles.psi.begin(), ck.particles.psi.end(), real(0));
+  write_checkpoint(checkpoint_path(zero.string()), ck);
+  for (const fs::path& d : {part, zero})
+    ASSERT_EQ(run_case(kTaylorGreen, with(o, "TimeMax", "0.2"), d, true).status, "finished");
+  EXPECT_EQ(read_text(full / "diagnostics.csv"), read_text(part / "diagnostics.csv"));
+  EXPECT_NE(read_text(full / "diagnostics.csv"), read_text(zero / "diagnostics.csv"));
+}
+
+// The SPS stress (ViscoTreatment=2) is state of the time loop, lagged one interaction (shoal/physics/sps.hpp):
+// the checkpoint keeps it (field role Lagged), so a restart goes on bit for bit. Control: the same restart with
+// the stress dropped from the checkpoint (a restart that starts it at zero) must differ.
+TEST(Restart, SpsStressComesBack) {
+  const Overrides o = {{"ViscoTreatment", "laminarsps"}, {"Visco", "1e-4"}, {"dp", "0.04"}, {"TimeOut", "0.05"}};
+  const fs::path full = fresh_dir("sfull"), part = fresh_dir("spart"), zero = fresh_dir("szero");
+  ASSERT_EQ(run_case(kTaylorGreen, with(o, "TimeMax", "0.2"), full, false).status, "finished");
+  for (const fs::path& d : {part, zero})
+    ASSERT_EQ(run_case(kTaylorGreen, with(o, "TimeMax", "0.1"), d, false).status, "finished");
+  Checkpoint ck = read_checkpoint(checkpoint_path(zero.string()));
+  ASSERT_EQ(ck.particles.lagged.size(), 1u);
+  EXPECT_EQ(ck.particles.lagged[0].name, "sps_tau");
+  EXPECT_EQ(ck.particles.lagged[0].bytes.size(), ck.particles.size() * sizeof(SymTensor3f));
+  ck.particles.lagged.clear();
   write_checkpoint(checkpoint_path(zero.string()), ck);
   for (const fs::path& d : {part, zero})
     ASSERT_EQ(run_case(kTaylorGreen, with(o, "TimeMax", "0.2"), d, true).status, "finished");

@@ -10,6 +10,7 @@ namespace shoal {
 template <class T>
 class HostArray {
  public:
+  using value_type = T;
   // Keeps the allocation when it is large enough; new elements are value-initialised.
   void resize(std::size_t n) { v_.resize(n); }
   void release() { std::vector<T>().swap(v_); }

@@ -14,6 +14,7 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 #include <initializer_list>
 #include <memory>
 #include <stdexcept>
@@ -124,7 +125,8 @@ class ParticleBackend final : public Backend {
       if (info.role == FieldRole::Previous && needs_(info)) copy.copy_from(original);
     });
     f_.for_each([&](auto& a, const FieldInfo& info) {
-      if ((info.role == FieldRole::Scratch || info.role == FieldRole::Lagged) && needs_(info)) zeroed(a);
+      if (info.role == FieldRole::Scratch && needs_(info)) zeroed(a);
+      if (info.role == FieldRole::Lagged && needs_(info) && !upload_lagged(a, info.name, p)) zeroed(a);
     });
     predicted_ = false;
     exec_.synchronize();
@@ -137,6 +139,16 @@ class ParticleBackend final : public Backend {
     else p.body.assign(n_, 0);
     if (needs_.cleaning) f_.psi.download(p.psi);
     else p.psi.clear();
+    p.lagged.clear();
+    f_.for_each([&](const auto& a, const FieldInfo& info) {
+      if (info.role != FieldRole::Lagged || !needs_(info) || a.size() != n_) return;
+      using T = typename std::decay_t<decltype(a)>::value_type;
+      std::vector<T> host;
+      a.download(host);
+      Particles::Lagged l{info.name, std::vector<std::uint8_t>(host.size() * sizeof(T))};
+      if (!host.empty()) std::memcpy(l.bytes.data(), host.data(), l.bytes.size());
+      p.lagged.push_back(std::move(l));
+    });
     p.surface_type.clear();
     p.surface_normal.clear();
     if (needs_.advanced && setup_.run.save_free_surface) {
@@ -413,6 +425,20 @@ class ParticleBackend final : public Backend {
   // The reorder scratch, one array per field type (FieldTypeArrays): a field is gathered into it and the two
   // are swapped.
   using Scratch = FieldTypeArrays<Exec::template Array>;
+
+  // A lagged field from the host particles (a checkpoint's), when they carry it for every particle.
+  template <class A>
+  bool upload_lagged(A& a, const char* name, const Particles& p) {
+    using T = typename A::value_type;
+    for (const auto& l : p.lagged) {
+      if (l.name != name || l.bytes.size() != std::size_t(n_) * sizeof(T)) continue;
+      std::vector<T> host(n_);
+      if (n_) std::memcpy(host.data(), l.bytes.data(), l.bytes.size());
+      a.upload(host);
+      return true;
+    }
+    return false;
+  }
 
   template <class A>
   void zeroed(A& a) {

@@ -12,7 +12,8 @@
 //   step_pass  computed at t^n for the whole step (advanced shifting's free-surface pass): reordered while a
 //              step is open;
 //   lagged     a term's state carried from one interaction to the next (the SPS stress): reordered and kept
-//              like the state, zero at the start of a run (not saved in frames or checkpoints);
+//              like the state, zero at the start of a run, kept in checkpoints (Particles::lagged, by name)
+//              and not in frames;
 //   scratch    written and read within one interaction or stage: sized with the particles, never reordered.
 // Need Term: allocated when a compiled term names the field in its `fields` (shoal/physics/term.hpp), so a
 // term's own fields are one line here and nothing else.

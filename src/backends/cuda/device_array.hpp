@@ -17,6 +17,7 @@ inline void check(cudaError_t e, const char* what) {
 template <class T>
 class DeviceArray {
  public:
+  using value_type = T;
   DeviceArray() = default;
   explicit DeviceArray(std::size_t n) { resize(n); }
   ~DeviceArray() { release(); }
