@@ -29,4 +29,14 @@ T diffusion(real delta_2h_c0, const HydrostaticDensity& hydro = HydrostaticDensi
   return t;
 }
 
+// The lattice of the ALE and non-conservative pressure tests (dp 0.01, h/dp 1.5, rho0 1000), and its terms:
+// the given pressure term and the others, with viscosity alpha = 0 so that only the terms under test act.
+namespace ale_lattice {
+constexpr double kDp = 0.01, kH = 1.5 * kDp, kRho0 = 1000, kMass = kRho0 * kDp * kDp;
+template <class Pressure = SymmetricPressure, class... More>
+auto terms(const Pressure& pressure = Pressure{}, const More&... more) {
+  return make_force_terms(WendlandC2(kH, 2), kH, kMass, kMass, 2, pressure, ArtificialViscosity{}, more...);
+}
+}  // namespace ale_lattice
+
 }  // namespace shoal::testing

@@ -7,19 +7,13 @@
 #include <random>
 
 #include "backends/cpu/forces.hpp"
-#include "support/particle_arrays.hpp"
+#include "support/force_terms.hpp"
 
 namespace shoal {
 namespace {
 
-using Patch = testing::ParticleArrays;
-constexpr double kDp = 0.01, kH = 1.5 * kDp, kRho0 = 1000, kMass = kRho0 * kDp * kDp;
-
-// The pressure term and the others given; viscosity with alpha = 0: only the terms under test act.
-template <class Pressure = SymmetricPressure, class... More>
-auto terms(const Pressure& pressure = Pressure{}, const More&... more) {
-  return make_force_terms(WendlandC2(kH, 2), kH, kMass, kMass, 2, pressure, ArtificialViscosity{}, more...);
-}
+using testing::Patch;
+using namespace testing::ale_lattice;
 
 // The ALE sums of every particle of p by an all-pairs loop (fluid and wall neighbours; walls unshifted).
 std::vector<AleAccum> ale_sums(const Patch& p) {

@@ -13,7 +13,6 @@ namespace shoal {
 namespace {
 
 using testing::Patch;
-using testing::diffusion;
 using testing::make_patch;
 using testing::terms;
 

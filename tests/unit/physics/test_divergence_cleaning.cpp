@@ -14,7 +14,6 @@ namespace shoal {
 namespace {
 
 using testing::Patch;
-using testing::diffusion;
 using testing::make_patch;
 using testing::terms;
 

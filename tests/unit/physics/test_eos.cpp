@@ -4,17 +4,10 @@
 #include <cmath>
 #include <random>
 
-#include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
-#include "support/force_terms.hpp"
 
 namespace shoal {
 namespace {
-
-using testing::Patch;
-using testing::diffusion;
-using testing::make_patch;
-using testing::terms;
 
 TEST(Eos, TaitInverse) {
   const TaitEos eos(1000, 7, 50);
@@ -22,7 +15,6 @@ TEST(Eos, TaitInverse) {
   const TaitEos eos6(1000, 6, 50);  // the generic pow path
   EXPECT_NEAR(eos6.pressure(real(eos6.density(2e4))), 2e4, 1e-5 * eos6.b);
 }
-
 
 // BackgroundPressure adds a constant to the Tait pressure, and the inverse ignores it.
 TEST(TaitEos, BackgroundPressureIsAConstantOffset) {

@@ -5,18 +5,11 @@
 #include <cmath>
 #include <random>
 
-#include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
 #include "shoal/physics/integrators.hpp"
-#include "support/force_terms.hpp"
 
 namespace shoal {
 namespace {
-
-using testing::Patch;
-using testing::diffusion;
-using testing::make_patch;
-using testing::terms;
 
 TEST(Integrators, SymplecticExactForConstantAcceleration) {
   const Vec3f g(0, 0, real(-9.81));

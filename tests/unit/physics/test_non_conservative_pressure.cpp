@@ -6,19 +6,13 @@
 #include <random>
 
 #include "backends/cpu/forces.hpp"
-#include "support/particle_arrays.hpp"
+#include "support/force_terms.hpp"
 
 namespace shoal {
 namespace {
 
-using Patch = testing::ParticleArrays;
-constexpr double kDp = 0.01, kH = 1.5 * kDp, kRho0 = 1000, kMass = kRho0 * kDp * kDp;
-
-// The pressure term and the others given; viscosity with alpha = 0: only the terms under test act.
-template <class Pressure = SymmetricPressure, class... More>
-auto terms(const Pressure& pressure = Pressure{}, const More&... more) {
-  return make_force_terms(WendlandC2(kH, 2), kH, kMass, kMass, 2, pressure, ArtificialViscosity{}, more...);
-}
+using testing::Patch;
+using namespace testing::ale_lattice;
 
 // A linear pressure field P = P0 + G . x on an irregular cloud (lattice jittered by 0.15 dp), uniform density:
 // -grad P / rho = -G / rho0. Particles of type interior whose Shepard sum (computed here, all pairs) exceeds 0.95

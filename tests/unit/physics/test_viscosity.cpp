@@ -5,17 +5,11 @@
 #include <cmath>
 #include <random>
 
-#include "backends/cpu/forces.hpp"
 #include "shoal/physics/eos.hpp"
-#include "support/force_terms.hpp"
+#include "shoal/physics/viscosity.hpp"
 
 namespace shoal {
 namespace {
-
-using testing::Patch;
-using testing::diffusion;
-using testing::make_patch;
-using testing::terms;
 
 TEST(PairTerms, ArtificialViscosityOnlyForApproachingPairs) {
   ArtificialViscosity av;
