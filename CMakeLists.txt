@@ -10,7 +10,9 @@ else()
   set(_shoal_cuda_default OFF)
 endif()
 option(SHOAL_CUDA "Compile the CUDA parts (on when nvcc is found)" ${_shoal_cuda_default})
-option(SHOAL_MPI "Find Open MPI for the domain-decomposed build" OFF)
+# Domain decomposition over MPI (mpirun -np N shoal run ...): on when Open MPI's C library is found.
+find_package(MPI QUIET COMPONENTS C)
+option(SHOAL_MPI "Build the domain-decomposed run over Open MPI (on when MPI is found)" ${MPI_C_FOUND})
 # -march=native lets the compiler contract a*b + c into FMA instructions and use the CPU's vector units: the CPU
 # backend runs 1.2x faster on an advanced-shifting case (docs/performance.md). Off by default: FMA contraction
 # changes the rounding, so the gauges stop being bitwise those of a portable build, and the reference gauges of
@@ -51,7 +53,10 @@ find_package(tinyxml2 CONFIG REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HDF5 REQUIRED COMPONENTS C)
 if(SHOAL_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(MPI REQUIRED COMPONENTS C)
+  message(STATUS "Shoal: MPI domain decomposition on (${MPI_C_LIBRARY_VERSION_STRING})")
+else()
+  message(STATUS "Shoal: building without MPI")
 endif()
 
 # The commit stamped into run.json is read at every build, not at configure time (an incremental build after a
@@ -88,8 +93,12 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/measure/diagnostics.cpp
   ${CMAKE_SOURCE_DIR}/src/case/motion.cpp
   ${CMAKE_SOURCE_DIR}/src/app/commands.cpp
+  ${CMAKE_SOURCE_DIR}/src/parallel/comm.cpp
+  ${CMAKE_SOURCE_DIR}/src/parallel/slabs.cpp
+  ${CMAKE_SOURCE_DIR}/src/parallel/decomposed_backend.cpp
   ${SHOAL_GIT_COMMIT_SOURCE}
 )
+
 if(SHOAL_CUDA)
   find_package(CUDAToolkit REQUIRED)
   set(SHOAL_BACKEND_SOURCES
@@ -107,6 +116,15 @@ target_include_directories(shoal_core PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(shoal_core PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(shoal_core PRIVATE SHOAL_VERSION="${PROJECT_VERSION}")
 add_dependencies(shoal_core shoal_git_commit)
+if(SHOAL_MPI)
+  # MPI in a library of its own: its compile options (-pthread) must not reach nvcc's command lines.
+  add_library(shoal_mpi STATIC ${CMAKE_SOURCE_DIR}/src/parallel/mpi_comm.cpp)
+  target_include_directories(shoal_mpi PRIVATE src)
+  target_link_libraries(shoal_mpi PRIVATE MPI::MPI_C)
+  target_compile_options(shoal_mpi PRIVATE ${SHOAL_WARNINGS})
+  target_link_libraries(shoal_core PUBLIC shoal_mpi)
+  target_compile_definitions(shoal_core PRIVATE SHOAL_HAS_MPI=1)
+endif()
 target_compile_options(shoal_core PRIVATE ${SHOAL_WARNINGS})
 if(SHOAL_NATIVE)
   if(NOT SHOAL_HAVE_MARCH_NATIVE)

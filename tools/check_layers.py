@@ -3,7 +3,7 @@
 
     tools/check_layers.py [SRC_DIR]      exit 0 when the rule holds, 1 with one line per include that breaks it
 
-Data flows one way: app -> solver -> backends -> {case, neighbours, measure, output} -> model -> include/shoal.
+Data flows one way: app -> solver -> parallel -> backends -> {case, neighbours, measure, output} -> model -> include/shoal.
 A file may include its own folder, anything below its layer, and the system and third-party headers. Within
 the layer of case, neighbours, measure and output, a folder may include another only if that one does not
 include it back (no two folders of a layer depend on each other).
@@ -13,7 +13,7 @@ import os
 import re
 import sys
 
-LAYERS = {"app": 0, "solver": 1, "backends": 2, "case": 3, "neighbours": 3, "measure": 3, "output": 3, "model": 4,
+LAYERS = {"app": 0, "solver": 1, "parallel": 1.5, "backends": 2, "case": 3, "neighbours": 3, "measure": 3, "output": 3, "model": 4,
           "shoal": 5}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
@@ -59,7 +59,7 @@ def main():
     if broken:
         print(f"check_layers: {len(broken)} include(s) against the rule (docs/architecture.md, 'Layers')")
         return 1
-    print("check_layers: every include of src/ follows app -> solver -> backends -> "
+    print("check_layers: every include of src/ follows app -> solver -> parallel -> backends -> "
           "{case, neighbours, measure, output} -> model -> include/shoal")
     return 0
 

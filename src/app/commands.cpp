@@ -11,6 +11,7 @@
 #include "case/loader.hpp"
 #include "case/parameters.hpp"
 #include "output/atomic_file.hpp"
+#include "parallel/comm.hpp"
 #include "solver/run_report.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
@@ -159,7 +160,49 @@ std::string prepare_run_directory(const CommandLine& cl, const std::string& dir)
   return earlier;
 }
 
-int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop) {
+// Runs f on every rank (or on rank 0 only); when it throws on any, the lowest such rank throws its error and the
+// others leave quietly with exit code 2, so that no rank waits for the others in a collective step.
+template <class F>
+void on_ranks(Comm& comm, bool root_only, F f) {
+  std::exception_ptr error;
+  if (!root_only || comm.rank() == 0) {
+    try {
+      f();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  double first = error ? double(comm.size() - comm.rank()) : 0;  // the lowest failing rank has the largest
+  comm.max(&first, 1);
+  if (first == 0) return;
+  if (error && comm.size() - comm.rank() == int(first)) std::rethrow_exception(error);
+  throw QuietExit{2};
+}
+
+int run_decomposed(const CommandLine& cl, const volatile std::sig_atomic_t* stop, Comm& comm) {
+  std::unique_ptr<Simulation> sim;
+  on_ranks(comm, false, [&] { sim = std::make_unique<Simulation>(load_case(cl.case_file, cl.overrides), &comm); });
+  RunOptions opt;
+  opt.out_dir = cl.out_dir.empty() ? "runs/" + sim->spec().name : cl.out_dir;
+  opt.follower = comm.rank() != 0;
+  opt.quiet = cl.quiet || opt.follower;
+  opt.max_steps = cl.max_steps;
+  opt.stop = stop;
+  opt.restart = cl.restart;
+  Bytes earlier;
+  on_ranks(comm, true, [&] {
+    const std::string e = prepare_run_directory(cl, opt.out_dir);
+    earlier.assign(e.begin(), e.end());
+  });
+  comm.broadcast(earlier, 0);
+  opt.earlier_run.assign(earlier.begin(), earlier.end());
+  const RunSummary s = sim->run(opt);
+  if (!opt.quiet) std::cerr << "output in " << opt.out_dir << "/ (particles.xdmf, run.json, log.txt)\n";
+  return s.exit_code;
+}
+
+int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop, Comm& comm) {
+  if (comm.size() > 1) return run_decomposed(cl, stop, comm);
   Simulation sim(load_case(cl.case_file, cl.overrides));
   RunOptions opt;
   opt.out_dir = cl.out_dir.empty() ? "runs/" + sim.spec().name : cl.out_dir;
@@ -185,7 +228,11 @@ std::string usage() {
          "exit codes: 0 finished, 1 the physics failed, 2 bad input or usage, 3 interrupted\n";
 }
 
-int run_command_line(const std::vector<std::string>& args, const volatile std::sig_atomic_t* stop) {
+int run_command_line(const std::vector<std::string>& args, const volatile std::sig_atomic_t* stop, Comm* comm) {
+  Comm serial;
+  Comm& ranks = comm ? *comm : serial;
+  // Under mpirun only a run is shared among the ranks; the other commands are answered once, by rank 0.
+  if (ranks.rank() != 0 && !(args.size() > 0 && args[0] == "run")) return 0;
   if (!args.empty() && (args[0] == "help" || args[0] == "--help" || args[0] == "-h")) {
     std::cout << usage();
     return 0;
@@ -201,7 +248,7 @@ int run_command_line(const std::vector<std::string>& args, const volatile std::s
   }
   if (cl.command != "run" && cl.command != "check") usage_error("unknown command '" + cl.command + "'");
   if (cl.case_file.empty()) usage_error("'shoal " + cl.command + "' needs a case file");
-  return cl.command == "run" ? run(cl, stop) : check(cl);
+  return cl.command == "run" ? run(cl, stop, ranks) : check(cl);
 }
 
 }  // namespace shoal

@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "app/commands.hpp"
+#include "parallel/comm.hpp"
 #include "shoal/core/error.hpp"
 
 namespace {
@@ -64,16 +66,34 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   std::signal(SIGHUP, on_signal);  // a closed terminal or ssh session: write the state and stop, as for SIGTERM
   std::signal(SIGXFSZ, SIG_IGN);   // a file-size limit (ulimit -f) fails the write (exit 1) instead of killing
+  std::unique_ptr<shoal::Comm> comm;
   try {
-    return shoal::run_command_line(args, &g_stop);
-  } catch (const shoal::CaseError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch (const shoal::OutputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    comm = shoal::make_comm(&argc, &argv);  // MPI only when mpirun started this process
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const bool several = comm->size() > 1;
+  // An error every rank meets alike (bad input) is said once, by rank 0; one that a single rank meets stops them
+  // all (MPI_Abort), since the others would wait for it for ever.
+  const auto say = [&](const char* what) {
+    if (several) std::cerr << "error (rank " << comm->rank() << "): " << what << "\n";
+    else std::cerr << "error: " << what << "\n";
+  };
+  try {
+    return shoal::run_command_line(args, &g_stop, comm.get());
+  } catch (const shoal::QuietExit& q) {
+    return q.code;
+  } catch (const shoal::CaseError& e) {
+    if (comm->rank() == 0) std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const shoal::OutputError& e) {
+    say(e.what());
+    if (several) comm->abort(1);
+    return 1;
+  } catch (const std::exception& e) {
+    say(e.what());
+    if (several) comm->abort(2);
     return 2;
   }
 }

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,32 @@ class Backend {
   // Throws std::runtime_error (saying how much is needed and available) when `particles` cannot fit the
   // backend's memory. The host memory is checked by the Simulation before particles are generated.
   virtual void check_capacity(std::size_t particles) const { (void)particles; }
+  // What the run's decomposition measured (parallel/decomposed_backend.hpp), for the log; empty otherwise.
+  virtual std::string report() const { return ""; }
+
+  // ---- domain decomposition (parallel/decomposed_backend.hpp drives these on each rank's backend) ----
+  // The moving bodies of the case, before upload: a rank whose particles hold none of them yet still carries
+  // the fields of the bodies' particles that migrate to it.
+  virtual void expect_bodies(int count) { (void)count; }
+  // A host copy of the positions of the particles held now (owned ones between interactions).
+  virtual void positions(std::vector<Vec3d>& pos) const { (void)pos; undecomposable(); }
+  // Appends to `out` the fields of particles `index`: halo, what a neighbour's interaction reads of them (field
+  // flag `halo`); otherwise what a particle carries when it moves to another rank (flag `migrate`).
+  virtual void pack(const std::vector<std::uint32_t>& index, bool halo, std::vector<std::uint8_t>& out) {
+    (void)index; (void)halo; (void)out; undecomposable();
+  }
+  // Removes particles `index` (ascending); the others keep their order.
+  virtual void remove(const std::vector<std::uint32_t>& index) { (void)index; undecomposable(); }
+  // Appends `count` particles packed by pack(.., halo, ..), read from packed[at..] (at moves past them).
+  // Halo copies are interacted with but never integrated, excluded or measured: drop_halo removes them after
+  // the interaction.
+  virtual void append(const std::vector<std::uint8_t>& packed, std::size_t& at, std::uint32_t count, bool halo) {
+    (void)packed; (void)at; (void)count; (void)halo; undecomposable();
+  }
+  virtual void drop_halo() { undecomposable(); }
+
+ private:
+  [[noreturn]] static void undecomposable() { throw std::logic_error("this backend cannot run decomposed"); }
 };
 
 std::unique_ptr<Backend> make_cpu_backend(const SimulationSetup& setup, const Vec3d& grid_min, const Vec3d& grid_max,

@@ -57,6 +57,9 @@ struct RunSettings {
   BackendKind backend = BackendKind::Cpu;
   int threads = 0;
   int gpu = 0;  // CUDA device index
+  // A decomposed run: this rank's place among the ranks on its machine. Rank k there takes GPU (gpu + k) modulo
+  // the GPUs present (one rank per GPU when there are as many ranks as GPUs; several share one when not).
+  int local_rank = 0;
   bool save_free_surface = false;
 };
 

@@ -8,7 +8,7 @@
 namespace shoal {
 
 RunFiles::RunFiles(const Simulation& sim, const RunOptions& opt)
-    : sim_(sim), opt_(opt), files_(!opt.out_dir.empty()), ck_path_(checkpoint_path(opt.out_dir)) {
+    : sim_(sim), opt_(opt), files_(!opt.out_dir.empty() && !opt.follower), ck_path_(checkpoint_path(opt.out_dir)) {
   if (files_) {
     writer_ = std::make_unique<ParticleWriter>(opt.out_dir);
     log_ = Log(opt.out_dir + "/log.txt", opt.quiet, opt.out_dir + "/progress.txt");
@@ -24,7 +24,7 @@ void RunFiles::begin(const Checkpoint* resume) {
                                             resume ? resume->gauge_next : 0);
   diagnostics_ = std::make_unique<DiagnosticsRecorder>(sim_.spec(), sim_.setup(), dir, resume_time,
                                                        resume ? resume->diagnostics : DiagnosticsSummary{});
-  if (resume) writer_->resume(resume->frames);
+  if (resume && writer_) writer_->resume(resume->frames);
 }
 
 void RunFiles::sample_gauges(Backend& b, double t) {
@@ -57,11 +57,12 @@ void RunFiles::save_checkpoint(const Particles& current, const Moment& m, const 
 
 void RunFiles::output(Backend& b, Particles& current, const Moment& m, RunSummary& s,
                       const std::vector<ExcludedParticle>& excluded) {
-  if (!files_ && !opt_.output_without_files) return;
+  if (opt_.out_dir.empty() && !opt_.output_without_files) return;
   const double t = m.clock.t;
   const long step = m.clock.step;
   last_written = step;
-  b.download(current);
+  b.download(current);  // (collective in a decomposed run: every rank takes part, rank 0 gets the particles)
+  if (opt_.follower) return;
   record_diagnostics(t, step, current, s);
   if (opt_.on_output) opt_.on_output(t, step, current);
   if (!files_) return;
@@ -78,6 +79,7 @@ void RunFiles::output(Backend& b, Particles& current, const Moment& m, RunSummar
 void RunFiles::finish(const Particles& current, const Moment& m, RunSummary& s,
                       const std::vector<ExcludedParticle>& excluded, bool output_failed) {
   const long step = m.clock.step;
+  if (opt_.follower) return;
   if (output_failed) {
     try { write_run_json(opt_.out_dir + "/run.json", sim_, s); } catch (const std::exception&) {}
   } else if ((files_ || opt_.output_without_files) && last_written != step) {

@@ -12,6 +12,9 @@
 #include "case/generate.hpp"
 #include "case/motion.hpp"
 #include "output/log.hpp"
+#include "parallel/comm.hpp"
+#include "parallel/decomposed_backend.hpp"
+#include "parallel/slabs.hpp"
 #include "model/version.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/checkpoint.hpp"
@@ -42,8 +45,16 @@ std::string format_duration(double s) {
 
 }  // namespace
 
-Simulation::Simulation(CaseSpec spec) : spec_(std::move(spec)), setup_(make_setup(spec_)) {
+Simulation::Simulation(CaseSpec spec, Comm* comm) : spec_(std::move(spec)), setup_(make_setup(spec_)) {
+  if (comm && comm->size() > 1) {
+    comm_ = comm;
+    setup_.run.local_rank = comm->local_rank();
+  }
   const Constants& c = setup_.constants;
+  if (comm_ && setup_.run.threads == 0) {  // the ranks on this machine share its cores
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    setup_.run.threads = int(std::max(1L, cores / std::max(1, comm_->local_size())));
+  }
   const double estimate = estimate_particle_count(spec_, c.dp);
   const BoxSpec& dom = spec_.geometry.domain;
   const Vec3d ext = dom.max - dom.min;
@@ -82,6 +93,18 @@ Simulation::Simulation(CaseSpec spec) : spec_(std::move(spec)), setup_(make_setu
     }
   } else {
     backend_ = make_cpu_backend(setup_, grid_min_, grid_max_, dom.min, dom.max);
+  }
+  if (comm_) {
+    const int axis = slab_axis(dom.max - dom.min, c.periodic, c.dim);
+    if (axis < 0)
+      throw CaseError(spec_.file, 0, "mpirun -np " + std::to_string(comm_->size()),
+                      "every axis the domain could be cut along is periodic (cuts across a periodic axis are not "
+                      "written yet)", "run this case on one rank");
+    const double lo = axis == 0 ? grid_min_.x : axis == 1 ? grid_min_.y : grid_min_.z;
+    const double hi = axis == 0 ? grid_max_.x : axis == 1 ? grid_max_.y : grid_max_.z;
+    backend_ = std::make_unique<DecomposedBackend>(std::move(backend_), *comm_, axis, lo, hi,
+                                                   halo_width(c.support(), setup_.formulation.advanced_shifting()),
+                                                   int(spec_.motions.size()));
   }
   current_ = initial_;
 }
@@ -154,7 +177,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   excluded_.clear();
   Checkpoint resume;
   if (opt.restart) {
-    if (!out.files()) throw std::logic_error("a restart needs the run directory");
+    if (opt.out_dir.empty()) throw std::logic_error("a restart needs the run directory");
     resume = read_checkpoint(out.checkpoint_file());
     check_restart_matches(resume, out.checkpoint_file(), spec_.params, initial_);
     excluded_ = resume.excluded;
@@ -206,27 +229,44 @@ RunSummary Simulation::run(const RunOptions& opt) {
   clock.verlet_counter = opt.restart ? std::max(f.verlet_steps - 1, 0) : 0;
   const auto moment = [&] { return RunFiles::Moment{clock, next_out, wall_now}; };
   const TimeStepper stepper(setup_);
+  // A signal reaches the ranks of a decomposed run at different steps: they stop together at the first step
+  // where one of them has it.
+  const auto stop_requested = [&] {
+    const bool mine = opt.stop && *opt.stop;
+    return comm_ ? comm_->any(mine) : mine;
+  };
+  // Only rank 0 writes; when its output fails, every rank fails with it.
+  const auto output = [&] {
+    if (!comm_) return out.output(*backend_, current_, moment(), s, excluded_);
+    std::string failed;
+    try {
+      out.output(*backend_, current_, moment(), s, excluded_);
+    } catch (const OutputError& e) {
+      failed = e.what();
+    }
+    if (comm_->any(!failed.empty())) throw OutputError(failed.empty() ? "the output of rank 0 failed" : failed);
+  };
 
   auto last_progress = start;
   bool output_failed = false;
   move_bodies(clock.t);
   try {
     if (!opt.restart) {
-      out.output(*backend_, current_, moment(), s, excluded_);
+      output();
       out.sample_gauges(*backend_, 0);
     } else {
       s.outputs = int(resume.frames.size());
     }
     while (clock.t < rs.time_max * (1 - 1e-12)) {
       if (opt.max_steps >= 0 && clock.step >= opt.max_steps) break;
-      if (opt.stop && *opt.stop) { s.status = "interrupted"; s.exit_code = 3; s.message = "interrupted by signal"; break; }
+      if (stop_requested()) { s.status = "interrupted"; s.exit_code = 3; s.message = "interrupted by signal"; break; }
       const double dt = stepper.advance(*backend_, clock, s);
       exclude_invalid(clock, dt, s, log, newline);
       out.sample_gauges(*backend_, clock.t);
       move_bodies(clock.t);
       if (clock.t >= next_out * (1 - 1e-12)) {
         while (next_out <= clock.t * (1 + 1e-12)) next_out += rs.time_out;
-        out.output(*backend_, current_, moment(), s, excluded_);
+        output();
       }
       const auto now = clock_type::now();
       // A line after the first step (a slow 3D run shows its rate and ETA at once), then every progress_every_s.
@@ -273,6 +313,10 @@ RunSummary Simulation::run(const RunOptions& opt) {
   std::snprintf(buf, sizeof buf, "%s: %ld steps, t = %.4f s, %.1f s wall, %.3g particle-steps/s, %zu excluded",
                 s.status.c_str(), clock.step, clock.t, s.wall_s, s.particle_steps_per_s(), excluded_.size());
   log.line(buf);
+  if (comm_) {  // what each rank's decomposition measured, in the log of rank 0
+    const std::string mine = backend_->report();
+    for (const auto& r : comm_->gather(Bytes(mine.begin(), mine.end()), 0)) log.line(std::string(r.begin(), r.end()));
+  }
   log.keep_progress(buf);
   return s;
 }

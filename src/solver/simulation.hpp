@@ -29,6 +29,9 @@ struct RunOptions {
   // How an earlier run in out_dir ended ("finished", "failed", "interrupted", or "killed" when its run.json still
   // said "running"); empty when there was none. Logged and kept in run.json.
   std::string earlier_run;
+  // A decomposed run (parallel/decomposed_backend.hpp): another rank (0) writes the run's files; this one takes
+  // part in the collective steps of the outputs only. out_dir still names the run (a restart reads its checkpoint).
+  bool follower = false;
 };
 
 struct RunSummary {
@@ -52,9 +55,12 @@ struct RunSummary {
 struct RunClock;
 class Log;
 
+class Comm;
+
 class Simulation {
  public:
-  explicit Simulation(CaseSpec spec);
+  // comm: the ranks of a decomposed run (parallel/comm.hpp); null or one rank: this process runs the whole case.
+  explicit Simulation(CaseSpec spec, Comm* comm = nullptr);
   ~Simulation();
 
   const CaseSpec& spec() const { return spec_; }
@@ -82,6 +88,7 @@ class Simulation {
   Vec3d grid_min_, grid_max_;
   std::vector<Vec3d> body_disp_, body_vel_;  // the motions at the current time (move_bodies)
   std::size_t memory_estimate_ = 0;
+  Comm* comm_ = nullptr;  // set when the run has several ranks
 };
 
 }  // namespace shoal

@@ -21,6 +21,11 @@ class HostArray {
   T get(std::size_t i) const { return v_[i]; }
   void copy_from(const HostArray& o) { v_ = o.v_; }
   void fill_zero() { std::fill(v_.begin(), v_.end(), T{}); }
+  // k more elements at the end, copied from v (value-initialised when v is null); the others are kept.
+  void append(const T* v, std::size_t k) {
+    if (v) v_.insert(v_.end(), v, v + k);
+    else v_.resize(v_.size() + k);
+  }
 
   T* data() { return v_.data(); }
   const T* data() const { return v_.data(); }

@@ -101,9 +101,12 @@ class ParticleBackend final : public Backend {
   TermNames terms() const override { return forces_.names; }
   std::size_t size() const override { return n_; }
 
+  void expect_bodies(int count) override { body_hint_ = count; }
+
   void upload(const Particles& p) override {
     n_ = std::uint32_t(p.size());
-    body_count_ = 0;
+    has_halo_ = false;
+    body_count_ = body_hint_;
     for (auto b : p.body) body_count_ = b > body_count_ ? b : body_count_;
     needs_.bodies = body_count_ > 0;
     // Fields this run does not need hold nothing; the step's saved state and pass are made by the step.
@@ -181,7 +184,107 @@ class ParticleBackend final : public Backend {
 
   StepMaxima interact() override {
     sort_by_cell();
+    if (has_halo_) mark_halo();
     return forces_only(needs_.advanced && !predicted_);
+  }
+
+  // ---- domain decomposition (Backend's; parallel/decomposed_backend.hpp) ----
+  void positions(std::vector<Vec3d>& pos) const override { f_.pos.download(pos); }
+
+  void pack(const std::vector<std::uint32_t>& index, bool halo, std::vector<std::uint8_t>& out) override {
+    order_.upload(index);
+    f_.for_each([&](auto& a, const FieldInfo& info) {
+      if (!needs_(info) || !(halo ? info.halo : info.migrate)) return;
+      using T = typename std::decay_t<decltype(a)>::value_type;
+      const std::size_t at = out.size(), bytes = index.size() * sizeof(T);
+      out.resize(at + bytes);
+      if (a.size() != n_ || index.empty()) {  // not held now (a step's pass before the first step): zeros
+        std::memset(out.data() + at, 0, bytes);
+        return;
+      }
+      std::vector<T> host;
+      gathered(a, host);
+      std::memcpy(out.data() + at, host.data(), bytes);
+    });
+  }
+
+  void remove(const std::vector<std::uint32_t>& index) override {
+    if (index.empty()) return;
+    std::vector<std::uint32_t> keep;
+    keep.reserve(n_ - index.size());
+    std::size_t k = 0;
+    for (std::uint32_t i = 0; i < n_; ++i) {
+      if (k < index.size() && index[k] == i) ++k;
+      else keep.push_back(i);
+    }
+    keep_only(keep);
+  }
+
+  void append(const std::vector<std::uint8_t>& packed, std::size_t& at, std::uint32_t count, bool halo) override {
+    if (halo && !has_halo_) {
+      n_owned_ = n_;
+      has_halo_ = true;
+      needs_.halo = true;
+    }
+    f_.for_each([&](auto& a, const FieldInfo& info) {
+      if (!needs_(info)) return;
+      using T = typename std::decay_t<decltype(a)>::value_type;
+      const bool carried = halo ? info.halo : info.migrate;
+      const std::size_t bytes = std::size_t(count) * sizeof(T);
+      if (carried && at + bytes > packed.size()) throw std::logic_error("a halo or migration message is too short");
+      std::vector<T> host;
+      if (carried) {
+        host.resize(count);
+        if (count) std::memcpy(host.data(), packed.data() + at, bytes);
+        at += bytes;
+      }
+      if (a.size() == n_) a.append(carried ? host.data() : nullptr, count);  // a field not held now stays so
+    });
+    n_ += count;
+  }
+
+  void drop_halo() override {
+    if (!has_halo_) return;
+    std::vector<std::uint32_t> order, keep;
+    order_.download(order);
+    keep.reserve(n_owned_);
+    for (std::uint32_t i = 0; i < n_; ++i)
+      if (order[i] < n_owned_) keep.push_back(i);
+    keep_only(keep);
+    has_halo_ = false;
+  }
+
+  // halo[i] = 1 where the sorted particle i is a halo copy (the sort's order_ says where each came from).
+  void mark_halo() {
+    f_.halo.resize(n_);
+    const std::uint32_t owned = n_owned_;
+    const std::uint32_t* order = order_.data();
+    std::uint8_t* halo = f_.halo.data();
+    exec_.parallel_for(n_, [=] SHOAL_HD(std::uint32_t i) { halo[i] = order[i] >= owned ? 1 : 0; });
+  }
+
+  // host = a[order_[k]] for the k of order_.
+  template <class A>
+  void gathered(const A& a, std::vector<typename A::value_type>& host) {
+    using T = typename A::value_type;
+    const std::uint32_t k = std::uint32_t(order_.size());
+    const std::uint32_t* order = order_.data();
+    Array<T>& tmp = std::get<Array<T>>(scratch_);
+    tmp.resize(k);
+    const T* src = a.data();
+    T* dst = tmp.data();
+    exec_.parallel_for(k, [=] SHOAL_HD(std::uint32_t i) { dst[i] = src[order[i]]; });
+    tmp.download(host);
+  }
+
+  // Keeps particles `keep` (ascending indices), in that order, in every field held for all particles now.
+  void keep_only(const std::vector<std::uint32_t>& keep) {
+    order_.upload(keep);
+    const std::uint32_t n = n_;
+    f_.for_each([&](auto& a, const FieldInfo&) {
+      if (a.size() == n && n > 0) gather(a);
+    });
+    n_ = std::uint32_t(keep.size());
   }
 
   // The equation of state and the force loop on the sorted state; surface_pass: advanced shifting's pass first.
@@ -468,8 +571,10 @@ class ParticleBackend final : public Backend {
   Array<Vec3d> body_disp_, body_vel_;
   Array<DampingZone> zones_;
   std::uint32_t n_ = 0;
-  int body_count_ = 0;
+  int body_count_ = 0, body_hint_ = 0;
   bool predicted_ = false;
+  bool has_halo_ = false;       // particles [n_owned_, n_) before the sort are halo copies (append .., true)
+  std::uint32_t n_owned_ = 0;
   double step_dt_ = 0;  // the Symplectic step being taken (begin_step)
   ShiftLaw shift_law_;
   AdvancedShiftLaw adv_law_;

@@ -45,6 +45,7 @@ enum class FieldNeed : std::uint8_t {
   CleaningSymplectic,
   Advanced,          // advanced shifting (its free-surface pass)
   Term,              // a compiled term names it (its `fields`)
+  Halo,              // a decomposed run (parallel/decomposed_backend.hpp): the rank holds halo copies
 };
 
 struct FieldInfo {
@@ -57,7 +58,7 @@ struct FieldInfo {
 
 // What a run has, for FieldNeed.
 struct FieldNeeds {
-  bool bodies = false, verlet = false, shifting = false, cleaning = false, advanced = false;
+  bool bodies = false, verlet = false, shifting = false, cleaning = false, advanced = false, halo = false;
   std::string term_fields;  // the fields the compiled terms name, space-separated
   bool operator()(const FieldInfo& f) const {
     if (f.need == FieldNeed::Term) return named(f.name);
@@ -78,6 +79,7 @@ struct FieldNeeds {
       case FieldNeed::CleaningSymplectic: return cleaning && !verlet;
       case FieldNeed::Advanced: return advanced;
       case FieldNeed::Term: return false;  // by name: operator()(FieldInfo)
+      case FieldNeed::Halo: return halo;
     }
     return false;
   }
@@ -111,7 +113,8 @@ struct FieldNeeds {
   X(SurfaceState, surface_classified, Scratch, Advanced, false, false)                           \
   X(std::uint8_t, surface_scanned, Scratch, Advanced, false, false)                              \
   X(SymTensor3f, sps_tau, Lagged, Term, true, true)      /* SPS stress tau / rho^2 (sps.hpp) */  \
-  X(SymTensor3f, sps_strain, Scratch, Term, false, false) /* SPS strain rate of this interaction */
+  X(SymTensor3f, sps_strain, Scratch, Term, false, false) /* SPS strain rate of this interaction */ \
+  X(std::uint8_t, halo, Scratch, Halo, false, false)     /* 1: a halo copy of another rank's particle */
 
 // Every type a field has (the reorder scratch keeps one array of each); a field of a new type adds it here.
 template <template <class> class Array>

@@ -18,6 +18,7 @@ StepMaxima compute_forces(const Terms& t, const CellList& cells, const ParticleV
   const long n = long(in.n);
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : ace_max, vel_max, visc_max, clean_max)
   for (long a = 0; a < n; ++a) {
+    if (in.halo && in.halo[a]) continue;  // another rank's particle: its sums are that rank's
     const PairResult r =
         interact_particle(t, cells.geometry(), cells.span(), cells.cell_begin().data(), in, std::uint32_t(a));
     clean_max = std::max(clean_max, double(r.clean_speed));

@@ -22,6 +22,7 @@ CudaExec::CudaExec(const SimulationSetup& s) : gpu_(s.run.gpu) {
   if (gpu_ < 0 || gpu_ >= count)
     throw std::runtime_error("GPU " + std::to_string(gpu_) + " does not exist: this machine has " +
                              std::to_string(count) + " (numbered from 0)");
+  gpu_ = (gpu_ + s.run.local_rank) % count;  // (a decomposed run: the ranks of a machine spread over its GPUs)
   check(cudaSetDevice(gpu_), "select device");
   cudaDeviceProp prop{};
   check(cudaGetDeviceProperties(&prop, gpu_), "device properties");

@@ -2,6 +2,7 @@
 #pragma once
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -57,6 +58,21 @@ class DeviceArray {
   void download(std::vector<T>& v) const {
     v.resize(size_);
     if (size_) check(cudaMemcpy(v.data(), data_, size_ * sizeof(T), cudaMemcpyDeviceToHost), "download");
+  }
+  // k more elements at the end, copied from host memory v (zero when v is null); the others are kept (the
+  // allocation grows by half again when it must, so that repeated appends stay amortised).
+  void append(const T* v, std::size_t k) {
+    const std::size_t old = size_;
+    if (old + k > capacity_) {
+      DeviceArray grown;
+      grown.resize(std::max(old + k, capacity_ + capacity_ / 2));
+      if (old) check(cudaMemcpy(grown.data_, data_, old * sizeof(T), cudaMemcpyDeviceToDevice), "grow");
+      swap(grown);
+    }
+    size_ = old + k;
+    if (!k) return;
+    if (v) check(cudaMemcpy(data_ + old, v, k * sizeof(T), cudaMemcpyHostToDevice), "append");
+    else check(cudaMemset(data_ + old, 0, k * sizeof(T)), "append zeros");
   }
   T get(std::size_t i) const {
     T x;

@@ -26,7 +26,7 @@ __global__ void __launch_bounds__(kThreads) forces_kernel(Terms t, NeighbourCell
                                                           unsigned* maxima) {
   const std::uint32_t a = blockIdx.x * blockDim.x + threadIdx.x;
   PairResult r;
-  if (a < in.n) r = interact_particle(t, cells.geo, cells.span, cells.begin, in, a);
+  if (a < in.n && !(in.halo && in.halo[a])) r = interact_particle(t, cells.geo, cells.span, cells.begin, in, a);
   warp_max_to(maxima + 0, r.ace_norm);
   warp_max_to(maxima + 1, r.vel_norm);
   warp_max_to(maxima + 2, r.visc_dt);
