@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -37,11 +38,14 @@ struct Ran {
   std::string err;
 };
 
-// np 0: the binary alone (no mpirun).
+// np 0: the binary alone (no mpirun). SHOAL_MPI_TEST_BACKEND=cuda runs both sides on the GPU (the GPU machine:
+// tools/device/mpi_check.sh), every rank of a machine on its GPUs in turn.
 Ran shoal_run(int np, const std::string& args) {
   const fs::path err = dir() / "stderr.txt";
   const std::string launcher = np > 0 ? std::string(SHOAL_MPIRUN) + " -np " + std::to_string(np) + " " : "";
-  const std::string cmd = launcher + SHOAL_BINARY + " run " + args + " --threads 1 -q >/dev/null 2>" + err.string();
+  const char* backend = std::getenv("SHOAL_MPI_TEST_BACKEND");
+  const std::string how = backend ? std::string(" --backend ") + backend : " --threads 1";
+  const std::string cmd = launcher + SHOAL_BINARY + " run " + args + how + " -q >/dev/null 2>" + err.string();
   const int status = std::system(cmd.c_str());
   std::ifstream in(err);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
