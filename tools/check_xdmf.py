@@ -31,16 +31,26 @@ def main():
     assert len(times) == len(frames), f"VTK sees {len(times)} steps, the index lists {len(frames)}"
     assert np.allclose(times, [t for t, _ in frames]), (times, frames)
     reader.set_active_time_value(times[-1])
-    mesh = reader.read()
-    if hasattr(mesh, "combine"):
-        mesh = mesh.combine() if not hasattr(mesh, "n_points") or mesh.n_points == 0 else mesh
+    step = reader.read()
+    # The fluid and the boundary are two blocks of each step, read from the same step file.
+    # (VTK's reader names them fluid[k], boundary[k])
+    names = [k.split("[")[0] for k in step.keys()]
+    assert names == ["fluid", "boundary"], f"blocks {list(step.keys())}"
+    step = {n: step[k] for n, k in zip(names, step.keys())} | {"all": step}
     last = so.read_frame(frames[-1][1])
+    fluid_count = int((last["type"] == 0).sum())
+    assert step["fluid"].n_points == fluid_count, (step["fluid"].n_points, fluid_count)
+    assert set(np.unique(np.asarray(step["fluid"].point_data["type"]))) == {0}
+    assert 0 not in set(np.unique(np.asarray(step["boundary"].point_data["type"])))
+    mesh = step["all"].combine()
     assert mesh.n_points == len(last["id"]), (mesh.n_points, len(last["id"]))
     for name in ("id", "type", "velocity", "density", "pressure"):
         assert name in mesh.point_data, f"attribute {name} missing; has {list(mesh.point_data.keys())}"
     p = np.asarray(mesh.point_data["pressure"])
     assert np.isclose(p.min(), last["pressure"].min()) and np.isclose(p.max(), last["pressure"].max())
     assert np.allclose(np.asarray(mesh.points), last["position"], atol=1e-6)
+    fluid_p = np.asarray(step["fluid"].point_data["pressure"])
+    assert np.isclose(fluid_p.max(), last["pressure"][last["type"] == 0].max())
     pl = pv.Plotter(off_screen=True, window_size=(900, 600))
     pl.add_mesh(mesh, scalars="pressure", point_size=4, render_points_as_spheres=False, cmap="viridis")
     pl.view_xz()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A refactor must not change a number: runs the same short cases with two shoal binaries and compares their
-# outputs bit for bit (every frame's datasets with h5diff, at zero tolerance; the gauges and diagnostics CSVs
+# outputs bit for bit (every frame's datasets, particle by particle; the gauges and diagnostics CSVs
 # byte for byte). The cases cover every code path a backend has: moving bodies, damping and gauges
 # (PistonWaves), Verlet and Symplectic, standard and advanced shifting with the ALE terms, the
 # non-conservative pressure and the free-surface output, the cubic spline (tensile correction) with Fourtakas
@@ -18,16 +18,21 @@ old=$(realpath "$old") new=$(realpath "$new")
 cd "$(dirname "$0")/.."
 out=${SAME_NUMBERS_DIR:-$(mktemp -d)}
 mkdir -p "$out"
-# Two frames are the same when every dataset and attribute holds the same bytes: h5diff at zero tolerance, or
-# h5py where h5diff is not installed (the GPU machine).
+# Two frames are the same when every dataset holds the same bytes for every particle, matched by id (frames
+# from before the fluid/boundary blocks list the particles in another order), and the time and step attributes
+# are the same bytes. connectivity (0..N-1 in either) and fluid_particles (new with the blocks) are layout.
+py=python3; [[ -x .venv/bin/python3 ]] && py=.venv/bin/python3
 same_frame() {
-  if command -v h5diff > /dev/null; then h5diff -q "$1" "$2" > /dev/null 2>&1; return; fi
-  python3 - "$1" "$2" << 'PY'
+  "$py" - "$1" "$2" << 'PY'
 import sys, h5py, numpy as np
 a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
-same = sorted(a.keys()) == sorted(b.keys()) and dict(a.attrs) .keys() == dict(b.attrs).keys()
-same = same and all(np.asarray(a.attrs[k]).tobytes() == np.asarray(b.attrs[k]).tobytes() for k in a.attrs)
-same = same and all(a[k][()].tobytes() == b[k][()].tobytes() and a[k].dtype == b[k].dtype for k in a.keys())
+layout = {"connectivity"}
+keys = sorted(k for k in a.keys() if k not in layout)
+same = keys == sorted(k for k in b.keys() if k not in layout)
+same = same and all(np.asarray(a.attrs[k]).tobytes() == np.asarray(b.attrs[k]).tobytes() for k in ("time", "step"))
+if same:
+    ia, ib = np.argsort(a["id"][()], kind="stable"), np.argsort(b["id"][()], kind="stable")
+    same = all(a[k].dtype == b[k].dtype and a[k][()][ia].tobytes() == b[k][()][ib].tobytes() for k in keys)
 sys.exit(0 if same else 1)
 PY
 }

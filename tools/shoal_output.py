@@ -8,14 +8,16 @@ import numpy as np
 
 
 def frames(run_dir):
-    """List of (time, path to the step's HDF5 file), in output order, from particles.xdmf."""
+    """List of (time, path to the step's HDF5 file), in output order, from particles.xdmf.
+
+    A time step is a grid of the temporal collection: the fluid and boundary blocks of one step file (a spatial
+    collection), or one grid of all particles (runs written before the blocks)."""
     root = ET.parse(os.path.join(run_dir, "particles.xdmf")).getroot()
+    series = root.find("Domain/Grid")
     out = []
-    for grid in root.iter("Grid"):
-        if grid.get("GridType") != "Uniform":
-            continue
-        t = float(grid.find("Time").get("Value"))
-        item = grid.find("Geometry/DataItem").text.strip()
+    for step in series.findall("Grid"):
+        t = float(step.find("Time").get("Value"))
+        item = next(d for d in step.iter("DataItem") if d.get("Format") == "HDF").text.strip()
         out.append((t, os.path.join(run_dir, item.split(":")[0])))
     return out
 

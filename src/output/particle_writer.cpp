@@ -73,6 +73,25 @@ std::string step_name(int index) {
   return buf;
 }
 
+// The particles with the fluid first and the boundary after it, each in its own order.
+Particles fluid_first(const Particles& in) {
+  const std::size_t n = in.size();
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) if (in.type[i] == kFluid) order.push_back(i);
+  for (std::size_t i = 0; i < n; ++i) if (in.type[i] != kFluid) order.push_back(i);
+  Particles p;
+  const bool surface = in.surface_type.size() == n && in.surface_normal.size() == n;
+  for (std::size_t i : order) {
+    p.push(in.pos[i], in.vel[i], in.rho[i], in.type[i], in.id[i]);
+    if (surface) {
+      p.surface_type.push_back(in.surface_type[i]);
+      p.surface_normal.push_back(in.surface_normal[i]);
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 ParticleWriter::ParticleWriter(std::string run_dir) : dir_(std::move(run_dir)) {
@@ -80,11 +99,13 @@ ParticleWriter::ParticleWriter(std::string run_dir) : dir_(std::move(run_dir)) {
   make_directories(dir_ + "/particles");
 }
 
-void ParticleWriter::write(const Particles& p, const Constants& c, double time, long step) {
+void ParticleWriter::write(const Particles& in, const Constants& c, double time, long step) {
   const std::string rel = "particles/" + step_name(int(frames_.size()));
   const std::string path = dir_ + "/" + rel;
   const std::string tmp = path + ".tmp";
+  const Particles p = fluid_first(in);
   const hsize_t n = p.size();
+  const std::size_t fluid = p.count(kFluid);
   std::vector<real> pressure(n);
   const TaitEos eos(c.rho0, c.gamma, c.c0, c.background_pressure);
   for (std::size_t i = 0; i < n; ++i) pressure[i] = eos.pressure(p.rho[i]);
@@ -97,6 +118,8 @@ void ParticleWriter::write(const Particles& p, const Constants& c, double time, 
   try {
     write_attribute(file, "time", H5T_NATIVE_DOUBLE, &time);
     write_attribute(file, "step", H5T_NATIVE_LONG, &step);
+    const long fluid_count = long(fluid);
+    write_attribute(file, "fluid_particles", H5T_NATIVE_LONG, &fluid_count);
     write_dataset(file, "position", H5T_NATIVE_DOUBLE, p.pos.data(), n, 3);
     write_dataset(file, "velocity", H5T_NATIVE_FLOAT, p.vel.data(), n, 3);
     write_dataset(file, "density", H5T_NATIVE_FLOAT, p.rho.data(), n, 1);
@@ -114,7 +137,7 @@ void ParticleWriter::write(const Particles& p, const Constants& c, double time, 
   }
   if (H5Fclose(file) < 0) fail_output(tmp, "cannot finish " + tmp + " (disk full or file-size limit?)");
   commit_file(tmp, path);
-  frames_.push_back({rel, time, std::size_t(n), surface});
+  frames_.push_back({rel, time, std::size_t(n), surface, fluid});
   write_xdmf();
 }
 
@@ -129,33 +152,57 @@ void ParticleWriter::write_xdmf() const {
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& f : frames_) {
-    const auto item = [&](const char* dims, const char* type, int prec, const char* set) {
+    // A dataset of the frame, or rows [first, first + count) of it (an XDMF hyperslab); cols 3 for vectors.
+    const auto item = [&](const char* type, int prec, const char* set, std::size_t first, std::size_t count,
+                          int cols) {
+      const std::string whole = std::to_string(f.n) + (cols == 3 ? " 3" : "");
+      const std::string part = std::to_string(count) + (cols == 3 ? " 3" : "");
       std::ostringstream s;
-      s << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << type << "\" Precision=\"" << prec
+      const bool slab = first != 0 || count != f.n;
+      if (slab) {
+        s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << part << "\" Type=\"HyperSlab\">"
+          << "<DataItem Dimensions=\"3 " << (cols == 3 ? 2 : 1) << "\" Format=\"XML\">" << first
+          << (cols == 3 ? " 0 1 1 " : " 1 ") << count << (cols == 3 ? " 3" : "") << "</DataItem>";
+      }
+      s << "<DataItem Dimensions=\"" << whole << "\" NumberType=\"" << type << "\" Precision=\"" << prec
         << "\" Format=\"HDF\">" << f.file << ":/" << set << "</DataItem>";
+      if (slab) s << "</DataItem>";
       return s.str();
     };
-    const std::string n = std::to_string(f.n), n3 = n + " 3";
-    x << "   <Grid Name=\"" << f.file << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << f.time << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">"
-      << item(n.c_str(), "UInt", 4, "connectivity") << "</Topology>\n"
-      << "    <Geometry GeometryType=\"XYZ\">" << item(n3.c_str(), "Float", 8, "position") << "</Geometry>\n"
-      << "    <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">" << item(n.c_str(), "UInt", 4, "id")
-      << "</Attribute>\n"
-      << "    <Attribute Name=\"type\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << item(n.c_str(), "UChar", 1, "type") << "</Attribute>\n"
-      << "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
-      << item(n3.c_str(), "Float", 4, "velocity") << "</Attribute>\n"
-      << "    <Attribute Name=\"density\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << item(n.c_str(), "Float", 4, "density") << "</Attribute>\n"
-      << "    <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Node\">"
-      << item(n.c_str(), "Float", 4, "pressure") << "</Attribute>\n";
-    if (f.surface)
-      x << "    <Attribute Name=\"surface_type\" AttributeType=\"Scalar\" Center=\"Node\">"
-        << item(n.c_str(), "UChar", 1, "surface_type") << "</Attribute>\n"
-        << "    <Attribute Name=\"surface_normal\" AttributeType=\"Vector\" Center=\"Node\">"
-        << item(n3.c_str(), "Float", 4, "surface_normal") << "</Attribute>\n";
+    // One block of particles [first, first + count) of the frame (the connectivity's first count entries are
+    // 0 .. count - 1: each block indexes its own points).
+    const auto block = [&](const std::string& name, std::size_t first, std::size_t count, const char* indent) {
+      const std::string n = std::to_string(count);
+      const auto attribute = [&](const char* label, const char* kind, const char* type, int prec, int cols) {
+        x << indent << " <Attribute Name=\"" << label << "\" AttributeType=\"" << kind << "\" Center=\"Node\">"
+          << item(type, prec, label, first, count, cols) << "</Attribute>\n";
+      };
+      x << indent << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n";
+      if (std::string(indent).size() == 3) x << indent << " <Time Value=\"" << f.time << "\"/>\n";
+      x << indent << " <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\" NodesPerElement=\"1\">"
+        << item("UInt", 4, "connectivity", 0, count, 1) << "</Topology>\n"
+        << indent << " <Geometry GeometryType=\"XYZ\">" << item("Float", 8, "position", first, count, 3)
+        << "</Geometry>\n";
+      attribute("id", "Scalar", "UInt", 4, 1);
+      attribute("type", "Scalar", "UChar", 1, 1);
+      attribute("velocity", "Vector", "Float", 4, 3);
+      attribute("density", "Scalar", "Float", 4, 1);
+      attribute("pressure", "Scalar", "Float", 4, 1);
+      if (f.surface) {
+        attribute("surface_type", "Scalar", "UChar", 1, 1);
+        attribute("surface_normal", "Vector", "Float", 4, 3);
+      }
+      x << indent << "</Grid>\n";
+    };
+    if (f.fluid == FrameRecord::kUnsplit) {  // a frame of a run before the blocks (its checkpoint's list)
+      block(f.file, 0, f.n, "   ");
+      continue;
+    }
+    // The fluid and the boundary as two blocks of one time step, so that ParaView colours the fluid alone.
+    x << "   <Grid Name=\"" << f.file << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+      << "    <Time Value=\"" << f.time << "\"/>\n";
+    if (f.fluid > 0) block("fluid", 0, f.fluid, "    ");
+    if (f.n > f.fluid) block("boundary", f.fluid, f.n - f.fluid, "    ");
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";

@@ -1,5 +1,7 @@
 // Particle output: one HDF5 file per output step (particles/step_NNNN.h5, each written atomically) and
-// particles.xdmf, the index ParaView opens as a time series (rewritten atomically after each step).
+// particles.xdmf, the index ParaView opens as a time series (rewritten atomically after each step). Each step
+// holds the fluid particles first and the boundary after them (attribute fluid_particles says where the
+// boundary begins); the index shows them as two blocks, "fluid" and "boundary", of one dataset.
 // Datasets: position (N x 3, float64), velocity (N x 3, float32), density, pressure (float32),
 // type (uint8: 0 fluid, 1 fixed boundary, 2 moving boundary), id (uint32), connectivity (0..N-1); with
 // SaveFreeSurface=1 also surface_type (uint8) and surface_normal (N x 3, float32).
@@ -21,10 +23,12 @@ struct ParticleFrame {  // what one HDF5 step file holds, as read back
 
 // One written frame, as particles.xdmf lists it (a restart hands the list back to a new writer).
 struct FrameRecord {
+  static constexpr std::size_t kUnsplit = std::size_t(-1);
   std::string file;
   double time = 0;
   std::size_t n = 0;
   bool surface = false;
+  std::size_t fluid = kUnsplit;  // the first `fluid` particles are the fluid (kUnsplit: a frame of one block)
 };
 
 class ParticleWriter {

@@ -16,7 +16,7 @@ namespace shoal {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'O', 'A', 'L', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 2;  // 2: the lagged fields (1 is read too: it has none)
+constexpr std::uint32_t kVersion = 3;  // 2: the lagged fields; 3: each frame's fluid count (1 and 2 are read too)
 
 // Streams straight into the file (no copy of the particle arrays on the way).
 class Writer {
@@ -129,7 +129,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Partic
   scalar_fields(w, c);
   diagnostics_fields(w, c.diagnostics);
   w.pod(std::uint64_t(c.frames.size()));
-  for (const auto& f : c.frames) { w.text(f.file); w.pod(f.time); w.pod(f.n); w.pod(f.surface); }
+  for (const auto& f : c.frames) { w.text(f.file); w.pod(f.time); w.pod(f.n); w.pod(f.surface); w.pod(f.fluid); }
   w.pod(std::uint64_t(c.excluded.size()));
   for (const auto& e : c.excluded) excluded_fields(w, e);
   w.pod(std::uint64_t(c.params.size()));
@@ -156,7 +156,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   r.pod(version);
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw CaseError(path, 0, "--restart", "this is not a Shoal checkpoint", "point -o at the run directory");
-  if (version != kVersion && version != 1)
+  if (version != kVersion && version != 1 && version != 2)
     throw CaseError(path, 0, "--restart",
                     "checkpoint format " + std::to_string(version) + ", this shoal reads " + std::to_string(kVersion),
                     "restart with the shoal version that wrote it, or run the case again");
@@ -168,6 +168,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   for (std::uint64_t i = 0; i < n; ++i) {
     FrameRecord f;
     r.text(f.file); r.pod(f.time); r.pod(f.n); r.pod(f.surface);
+    if (version >= 3) r.pod(f.fluid);
     c.frames.push_back(f);
   }
   r.pod(n);

@@ -37,6 +37,21 @@ TEST(Output, Hdf5RoundTrip) {
   EXPECT_EQ(f.step, 42);
   ASSERT_EQ(f.particles.size(), p.size());
   const TaitEos eos(1000, 7, 50);
+  // The file holds the fluid first, then the boundary, each in the order given: particle k of the file is
+  // particle order[k] of p.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < p.size(); ++i) if (p.type[i] == kFluid) order.push_back(i);
+  for (std::size_t i = 0; i < p.size(); ++i) if (p.type[i] != kFluid) order.push_back(i);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t i = order[k];
+    EXPECT_EQ(f.particles.id[k], p.id[i]);
+  }
+  Particles q = p;  // p in the file's order, for the comparisons below
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::size_t i = order[k];
+    q.pos[k] = p.pos[i]; q.vel[k] = p.vel[i]; q.rho[k] = p.rho[i]; q.type[k] = p.type[i]; q.id[k] = p.id[i];
+  }
+  p = q;
   for (std::size_t i = 0; i < p.size(); ++i) {
     EXPECT_EQ(f.particles.pos[i].x, p.pos[i].x);
     EXPECT_EQ(f.particles.pos[i].y, p.pos[i].y);
@@ -64,15 +79,33 @@ TEST(Output, XdmfIndexesEveryStep) {
   const auto* outer = doc.RootElement()->FirstChildElement("Domain")->FirstChildElement("Grid");
   int grids = 0;
   double last_t = -1;
-  for (const auto* g = outer->FirstChildElement("Grid"); g; g = g->NextSiblingElement("Grid")) {
-    const double t = g->FirstChildElement("Time")->DoubleAttribute("Value");
+  for (const auto* step = outer->FirstChildElement("Grid"); step; step = step->NextSiblingElement("Grid")) {
+    const double t = step->FirstChildElement("Time")->DoubleAttribute("Value");
     EXPECT_GT(t, last_t);
     last_t = t;
-    const std::string item = g->FirstChildElement("Geometry")->FirstChildElement("DataItem")->GetText();
-    EXPECT_TRUE(fs::exists(dir / item.substr(0, item.find(':')))) << item;
-    int attrs = 0;
-    for (const auto* a = g->FirstChildElement("Attribute"); a; a = a->NextSiblingElement("Attribute")) ++attrs;
-    EXPECT_EQ(attrs, 5);
+    // Each step: the fluid block, then the boundary block, of one step file (hyperslabs of its datasets).
+    EXPECT_STREQ(step->Attribute("CollectionType"), "Spatial");
+    const auto* fluid = step->FirstChildElement("Grid");
+    ASSERT_NE(fluid, nullptr);
+    const auto* walls = fluid->NextSiblingElement("Grid");
+    ASSERT_NE(walls, nullptr);
+    EXPECT_STREQ(fluid->Attribute("Name"), "fluid");
+    EXPECT_STREQ(walls->Attribute("Name"), "boundary");
+    const auto* slab = fluid->FirstChildElement("Geometry")->FirstChildElement("DataItem");
+    EXPECT_STREQ(slab->Attribute("ItemType"), "HyperSlab");
+    const std::string item = slab->LastChildElement("DataItem")->GetText();
+    const fs::path file = dir / item.substr(0, item.find(':'));
+    EXPECT_TRUE(fs::exists(file)) << item;
+    const ParticleFrame f = read_particle_frame(file.string());
+    const std::size_t n_fluid = f.particles.count(kFluid);
+    EXPECT_EQ(fluid->FirstChildElement("Topology")->UnsignedAttribute("NumberOfElements"), n_fluid);
+    EXPECT_EQ(walls->FirstChildElement("Topology")->UnsignedAttribute("NumberOfElements"), f.particles.size() - n_fluid);
+    for (std::size_t i = 0; i < f.particles.size(); ++i) EXPECT_EQ(f.particles.type[i] != kFluid, i >= n_fluid) << i;
+    for (const auto* g : {fluid, walls}) {
+      int attrs = 0;
+      for (const auto* a = g->FirstChildElement("Attribute"); a; a = a->NextSiblingElement("Attribute")) ++attrs;
+      EXPECT_EQ(attrs, 5);
+    }
     ++grids;
   }
   EXPECT_EQ(grids, s.outputs);
