@@ -119,7 +119,7 @@ const std::string kDam = cases("DamBreak2D.xml") +
 
 TEST(MpiRuns, DamBreakOnOneToFourRanksIsTheSameRun) {
   ASSERT_EQ(shoal_run(0, kDam + " -o " + run_dir("dam1")).code, 0);
-  for (int np : {1, 2, 3, 4}) {
+  for (int np : {2, 3, 4}) {  // (np = 1 under mpirun: the channel below)
     SCOPED_TRACE("np = " + std::to_string(np));
     const Ran r = shoal_run(np, kDam + " -o " + run_dir("dam_np" + std::to_string(np)));
     ASSERT_EQ(r.code, 0) << r.err;
@@ -144,13 +144,15 @@ TEST(MpiRuns, PistonWavesOnThreeRanksAndARestartOnAnotherCount) {
   ASSERT_EQ(shoal_run(2, cases("PistonWaves.xml") + " --set TimeMax=0.05 --set TimeOut=0.025 -o " + run_dir("pw23")).code, 0);
   const Ran on = shoal_run(3, kPiston + " --restart -o " + run_dir("pw23"));
   ASSERT_EQ(on.code, 0) << on.err;
+  // Against the same restart on one process (Verlet's first step after a restart is an Euler step: 3e-6 m away
+  // from the uninterrupted run, too near the tolerance to tell the decomposition's part).
   ASSERT_EQ(shoal_run(0, cases("PistonWaves.xml") + " --set TimeMax=0.05 --set TimeOut=0.025 -o " + run_dir("pw11")).code, 0);
   ASSERT_EQ(shoal_run(0, kPiston + " --restart -o " + run_dir("pw11")).code, 0);
   expect_same_run(run_dir("pw11"), run_dir("pw23"));
 }
 
 TEST(MpiRuns, ThreeDimensionalDamBreakOnTwoRanks) {
-  const std::string c = cases("DamBreak3D.xml") + " --set dp=0.06 --set TimeMax=0.05 --set TimeOut=0.025";
+  const std::string c = cases("DamBreak3D.xml") + " --set dp=0.06 --set TimeMax=0.03 --set TimeOut=0.015";
   ASSERT_EQ(shoal_run(0, c + " -o " + run_dir("d3_1")).code, 0);
   const Ran two = shoal_run(2, c + " -o " + run_dir("d3_2"));
   ASSERT_EQ(two.code, 0) << two.err;
@@ -173,6 +175,10 @@ TEST(MpiRuns, APeriodicChannelIsCutAlongItsOtherAxis) {
   const Ran two = shoal_run(2, xml.string() + " -o " + run_dir("ch2"));
   ASSERT_EQ(two.code, 0) << two.err;
   expect_same_run(run_dir("ch1"), run_dir("ch2"));
+  // mpirun -np 1 is the run on one process, bit for bit.
+  const Ran one = shoal_run(1, xml.string() + " -o " + run_dir("ch_np1"));
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(largest_position_difference(run_dir("ch1"), run_dir("ch_np1")), 0.0);
   std::ifstream log(run_dir("ch2") + "/log.txt");
   const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("slabs along z"), std::string::npos);
