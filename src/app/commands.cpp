@@ -104,12 +104,17 @@ int check(const CommandLine& cl) {
               name_of(f.kernel), name_of(f.visco), f.visco_value, f.visco_bound_factor, name_of(f.diffusion),
               f.diffusion_delta, name_of(f.step),
               f.step == StepAlgorithm::Verlet ? (" (Euler every " + std::to_string(f.verlet_steps) + ")").c_str() : "");
+  if (f.shifting >= 1 && f.shifting <= 3)
+    std::printf("shifting    standard (Shifting %d), %s magnitude, A %g, free-surface threshold ShiftTFS %g%s\n",
+                f.shifting, f.shift_lind ? "Lind" : "Skillen", f.shift_coef, f.shift_tfs,
+                f.shift_tfs > 0 ? "" : " (off)");
   const TermNames t = sim.terms();
   std::printf("compiled    kernel %s, viscosity %s, density diffusion %s, shifting %s, ALE %s, pressure gradient %s, "
               "divergence cleaning %s\n",
               t.kernel.c_str(), t.viscosity.c_str(), t.diffusion.c_str(), t.shifting.c_str(), t.ale.c_str(),
               t.pressure.c_str(), t.cleaning.c_str());
   std::printf("backend     %s\n", sim.backend_name().c_str());
+  for (const auto& w : s.warnings) std::printf("%s\n", w.c_str());
   std::printf("memory      about %.1f MiB\n", sim.memory_estimate_bytes() / 1048576.0);
   const int outputs = int(std::floor(s.run.time_max / s.run.time_out + 1e-9)) + 1;
   std::printf("output      TimeMax %g s, TimeOut %g s: %d particle outputs, about %.1f MiB\n", s.run.time_max,

@@ -64,8 +64,10 @@ std::vector<ParamDef> build_table() {
        "detection, tangential shift near the surface; Symplectic only).",
        {{"none", 0}, {"nobound", 1}, {"nofixed", 2}, {"full", 3}, {"advanced", 4}}},
       {"ShiftCoef", P::Real, "-2", -1000, 1000, "-", "A of standard shifting (negative: down the concentration gradient).", {}},
-      {"ShiftTFS", P::Real, "0", 0, 3, "-",
-       "Free-surface threshold on div r for standard shifting (0 = off; about 1.5 in 2D, 2.75 in 3D).", {}},
+      {"ShiftTFS", P::Real, "1.5", 0, 3, "-",
+       "Free-surface threshold on div r for standard shifting: no shift where div r < TFS. Unset: 1.5 in 2D, 2.75 "
+       "in 3D, 0 in a domain periodic along every axis (no surface). 0 given turns the detection off, with a "
+       "warning: surface particles are pushed outwards.", {}},
       {"ShiftForm", P::Enum, "skillen", 0, kInf, "-",
        "Shifting magnitude: skillen (A h |u| dt, Skillen et al. 2013) or lind (A h^2, Lind et al. 2012).",
        {{"skillen", 0}, {"lind", 1}}},

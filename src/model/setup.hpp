@@ -68,6 +68,7 @@ struct SimulationSetup {
   Formulation formulation;
   RunSettings run;
   std::vector<DampingZone> damping;
+  std::vector<std::string> warnings;  // what the run log and `shoal check` say about the chosen parameters
 };
 
 const char* name_of(KernelKind k);

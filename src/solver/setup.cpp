@@ -94,6 +94,20 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   f.shift_coef = p.number("ShiftCoef");
   f.shift_tfs = p.number("ShiftTFS");
   f.shift_lind = p.integer("ShiftForm") == 1;
+  // Standard shifting moves free-surface particles outwards unless the surface is detected: unset, ShiftTFS is
+  // 1.5 in 2D and 2.75 in 3D (issue 39, docs/validation.md: with 0, still water at dp 0.01 rises 18-24 mm in
+  // 2 s with Skillen's magnitude and blows up with Lind's; with 1.5 it stays within 0.3 mm and 0.83 % of
+  // hydrostatic). 0 set on purpose runs, with a warning.
+  // A fluid periodic along every axis (the Taylor-Green vortex) has no surface to detect: there the threshold
+  // would only rescale the interior's shift by (div r - TFS)/(dim - TFS), so it stays 0 unless given.
+  const bool standard = f.shifting >= 1 && f.shifting <= 3;
+  const bool surface = !(spec.geometry.periodic[0] && spec.geometry.periodic[2] && (spec.dim == 2 || spec.geometry.periodic[1]));
+  if (standard && !p.given("ShiftTFS")) f.shift_tfs = !surface ? 0 : spec.dim == 3 ? 2.75 : 1.5;
+  if (standard && surface && f.shift_tfs == 0)
+    s.warnings.push_back(std::string("warning: ShiftTFS=0 (") + p.value("ShiftTFS").origin +
+                         "): standard shifting without free-surface detection pushes surface particles outwards "
+                         "(still water rises 18-24 mm in 2 s with ShiftForm=skillen and blows up with lind; "
+                         "docs/validation.md); leave ShiftTFS unset for 1.5 in 2D, 2.75 in 3D");
   if (f.shift_tfs >= spec.dim) fail("ShiftTFS", "must be below the dimension (div r of a full support is dim)");
   f.step = StepAlgorithm(p.integer("StepAlgorithm"));
   f.verlet_steps = p.integer("VerletSteps");

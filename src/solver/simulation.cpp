@@ -210,6 +210,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
   out.begin(opt.restart ? &resume : nullptr);
   for (const auto& m : spec_.motions)
     for (const auto& w : motion_warnings(m)) log.line(w);
+  for (const auto& w : setup_.warnings) log.line(w);
 
   const Formulation& f = setup_.formulation;
   const auto start = clock_type::now();
