@@ -263,17 +263,10 @@ class ParticleBackend final : public Backend {
     exec_.parallel_for(n_, [=] SHOAL_HD(std::uint32_t i) { halo[i] = order[i] >= owned ? 1 : 0; });
   }
 
-  // host = a[order_[k]] for the k of order_.
+  // host = a[order_[k]] for the k of order_ (through the reorder scratch).
   template <class A>
   void gathered(const A& a, std::vector<typename A::value_type>& host) {
-    using T = typename A::value_type;
-    const std::uint32_t k = std::uint32_t(order_.size());
-    const std::uint32_t* order = order_.data();
-    Array<T>& tmp = std::get<Array<T>>(scratch_);
-    tmp.resize(k);
-    const T* src = a.data();
-    T* dst = tmp.data();
-    exec_.parallel_for(k, [=] SHOAL_HD(std::uint32_t i) { dst[i] = src[order[i]]; });
+    Array<typename A::value_type>& tmp = gathered_scratch(a);
     tmp.download(host);
   }
 
@@ -506,6 +499,12 @@ class ParticleBackend final : public Backend {
   // that launches a loop: CUDA's lambdas may not be defined in a private member.)
   template <class T>
   void gather(Array<T>& a) {
+    a.swap(gathered_scratch(a));
+  }
+
+  // The scratch array of a's type, holding a[order_[i]] for i < order_.size().
+  template <class T>
+  Array<T>& gathered_scratch(const Array<T>& a) {
     const std::uint32_t n = std::uint32_t(order_.size());
     const std::uint32_t* order = order_.data();
     Array<T>& tmp = std::get<Array<T>>(scratch_);
@@ -513,7 +512,7 @@ class ParticleBackend final : public Backend {
     const T* src = a.data();
     T* dst = tmp.data();
     exec_.parallel_for(n, [=] SHOAL_HD(std::uint32_t i) { dst[i] = src[order[i]]; });
-    a.swap(tmp);
+    return tmp;
   }
 
   void sort_by_cell() {
