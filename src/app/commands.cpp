@@ -184,7 +184,8 @@ void on_ranks(Comm& comm, bool root_only, F f) {
   throw QuietExit{2};
 }
 
-int run_decomposed(const CommandLine& cl, const volatile std::sig_atomic_t* stop, Comm& comm) {
+// One process or the ranks of a decomposed run (on one rank the collective steps below are no-ops).
+int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop, Comm& comm) {
   std::unique_ptr<Simulation> sim;
   on_ranks(comm, false, [&] { sim = std::make_unique<Simulation>(load_case(cl.case_file, cl.overrides), &comm); });
   RunOptions opt;
@@ -195,7 +196,7 @@ int run_decomposed(const CommandLine& cl, const volatile std::sig_atomic_t* stop
   opt.stop = stop;
   opt.restart = cl.restart;
   Bytes earlier;
-  on_ranks(comm, true, [&] {
+  on_ranks(comm, true, [&] {  // rank 0 looks at (and prepares) the run directory, and says what it found
     const std::string e = prepare_run_directory(cl, opt.out_dir);
     earlier.assign(e.begin(), e.end());
   });
@@ -203,21 +204,6 @@ int run_decomposed(const CommandLine& cl, const volatile std::sig_atomic_t* stop
   opt.earlier_run.assign(earlier.begin(), earlier.end());
   const RunSummary s = sim->run(opt);
   if (!opt.quiet) std::cerr << "output in " << opt.out_dir << "/ (particles.xdmf, run.json, log.txt)\n";
-  return s.exit_code;
-}
-
-int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop, Comm& comm) {
-  if (comm.size() > 1) return run_decomposed(cl, stop, comm);
-  Simulation sim(load_case(cl.case_file, cl.overrides));
-  RunOptions opt;
-  opt.out_dir = cl.out_dir.empty() ? "runs/" + sim.spec().name : cl.out_dir;
-  opt.quiet = cl.quiet;
-  opt.max_steps = cl.max_steps;
-  opt.stop = stop;
-  opt.restart = cl.restart;
-  opt.earlier_run = prepare_run_directory(cl, opt.out_dir);
-  const RunSummary s = sim.run(opt);
-  if (!cl.quiet) std::cerr << "output in " << opt.out_dir << "/ (particles.xdmf, run.json, log.txt)\n";
   return s.exit_code;
 }
 

@@ -108,32 +108,44 @@ void DecomposedBackend::count() {
   for (auto c : counts_) global_ += c;
 }
 
-void DecomposedBackend::migrate() {
-  const auto t0 = clock_type::now();
+void DecomposedBackend::start_lists() {
+  lists_.resize(std::size_t(comm_.size()));
+  for (auto& l : lists_) l.clear();  // (their memory is kept from step to step)
+  leaving_.clear();
+}
+
+void DecomposedBackend::send_lists(bool halo) {
   const int me = comm_.rank(), ranks = comm_.size();
-  local_->positions(pos_);
-  std::vector<std::vector<std::uint32_t>> leaving(static_cast<std::size_t>(ranks));
-  std::vector<std::uint32_t> all;
-  for (std::uint32_t i = 0; i < pos_.size(); ++i) {
-    const int o = slabs_.owner(along(pos_[i], slabs_.axis));
-    if (o != me) { leaving[std::size_t(o)].push_back(i); all.push_back(i); }
-  }
   std::vector<Bytes> send(static_cast<std::size_t>(ranks));
   for (int r = 0; r < ranks; ++r) {
     if (r == me) continue;
-    put(send[std::size_t(r)], std::uint32_t(leaving[std::size_t(r)].size()));
-    if (!leaving[std::size_t(r)].empty()) local_->pack(leaving[std::size_t(r)], false, send[std::size_t(r)]);
+    const auto& list = lists_[std::size_t(r)];
+    put(send[std::size_t(r)], std::uint32_t(list.size()));
+    if (halo) times_.halo_particles += double(list.size());
+    if (!list.empty()) local_->pack(list, halo, send[std::size_t(r)]);
   }
-  local_->remove(all);
+  local_->remove(leaving_);
   const std::vector<Bytes> recv = comm_.exchange(send);
   for (int r = 0; r < ranks; ++r) {
     if (r == me || recv[std::size_t(r)].empty()) continue;
-    std::size_t at = 0;
     ByteReader head{recv[std::size_t(r)]};
     const auto n = head.get<std::uint32_t>();
-    at = head.at;
-    if (n) local_->append(recv[std::size_t(r)], at, n, false);
+    std::size_t at = head.at;
+    if (n || halo) local_->append(recv[std::size_t(r)], at, n, halo);  // (a halo of 0 still marks it as held)
   }
+}
+
+void DecomposedBackend::migrate() {
+  const auto t0 = clock_type::now();
+  local_->positions(pos_);
+  start_lists();
+  for (std::uint32_t i = 0; i < pos_.size(); ++i) {
+    const int o = slabs_.owner(along(pos_[i], slabs_.axis));
+    if (o == comm_.rank()) continue;
+    lists_[std::size_t(o)].push_back(i);
+    leaving_.push_back(i);
+  }
+  send_lists(false);
   count();
   ++times_.migrations;
   times_.migrate_s += seconds_since(t0);
@@ -141,30 +153,15 @@ void DecomposedBackend::migrate() {
 
 void DecomposedBackend::exchange_halo() {
   const auto t0 = clock_type::now();
-  const int me = comm_.rank(), ranks = comm_.size();
   local_->positions(pos_);
-  std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(ranks));
+  start_lists();
   for (std::uint32_t i = 0; i < pos_.size(); ++i) {
     int first, last;
     slabs_.near(along(pos_[i], slabs_.axis), halo_, first, last);
     for (int r = first; r <= last; ++r)
-      if (r != me) to[std::size_t(r)].push_back(i);
+      if (r != comm_.rank()) lists_[std::size_t(r)].push_back(i);
   }
-  std::vector<Bytes> send(static_cast<std::size_t>(ranks));
-  for (int r = 0; r < ranks; ++r) {
-    if (r == me) continue;
-    put(send[std::size_t(r)], std::uint32_t(to[std::size_t(r)].size()));
-    times_.halo_particles += double(to[std::size_t(r)].size());
-    if (!to[std::size_t(r)].empty()) local_->pack(to[std::size_t(r)], true, send[std::size_t(r)]);
-  }
-  const std::vector<Bytes> recv = comm_.exchange(send);
-  for (int r = 0; r < ranks; ++r) {
-    if (r == me || recv[std::size_t(r)].empty()) continue;
-    ByteReader head{recv[std::size_t(r)]};
-    const auto n = head.get<std::uint32_t>();
-    std::size_t at = head.at;
-    local_->append(recv[std::size_t(r)], at, n, true);  // (n = 0 still marks the rank as holding a halo)
-  }
+  send_lists(true);
   times_.halo_s += seconds_since(t0);
 }
 

@@ -69,6 +69,9 @@ class DecomposedBackend final : public Backend {
 
  private:
   void exchange_halo();
+  // lists_[r]: this rank's particles for rank r (halo copies, or migrating particles, which leaving_ holds too).
+  void start_lists();
+  void send_lists(bool halo);
   void count();
   bool cut(std::string& why);  // balanced slabs from the particles where they are now
   std::unique_ptr<Backend> local_;
@@ -79,6 +82,8 @@ class DecomposedBackend final : public Backend {
   std::vector<std::uint64_t> counts_;  // particles per rank after the last migration
   DecompositionTimes times_;
   mutable std::vector<Vec3d> pos_;
+  std::vector<std::vector<std::uint32_t>> lists_;
+  std::vector<std::uint32_t> leaving_;
 };
 
 }  // namespace shoal
