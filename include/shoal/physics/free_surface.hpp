@@ -102,6 +102,10 @@ struct SurfaceState {
   std::uint8_t type = kIsolated;
   bool touches_wall = false;
   bool sharp = false;  // a surface particle with a surface neighbour whose normal is > 30 degrees away
+  // The struct's last byte, named so that it is written: else a copy reads an unwritten padding byte (what
+  // compute-sanitizer's initcheck reports for every gather of the field).
+  std::uint8_t unused = 0;
 };
+static_assert(sizeof(SurfaceState) == 32, "SurfaceState: no padding left unwritten");
 
 }  // namespace shoal
