@@ -31,6 +31,7 @@ file(GLOB SHOAL_PHYSICS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit
 shoal_test(test_unit_physics unit ${SHOAL_PHYSICS_TESTS})
 shoal_test(test_unit_cell_list unit unit/test_cell_list.cpp)
 shoal_test(test_unit_loader unit unit/test_loader.cpp)
+shoal_test(test_unit_dualsphysics unit unit/test_dualsphysics.cpp)
 shoal_test(test_unit_generate unit unit/test_generate.cpp)
 shoal_test(test_unit_output unit unit/test_output.cpp)
 shoal_test(test_unit_cli unit unit/test_cli.cpp)

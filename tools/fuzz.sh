@@ -15,7 +15,7 @@ command -v clang++ > /dev/null || { echo "fuzz: clang++ is missing (make setup i
 [[ -f $out/CMakeCache.txt ]] || CC=clang CXX=clang++ "$cmake" -S tests/fuzz -B $out -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 "$cmake" --build $out -j "$(nproc)" > $out/build.log 2>&1 || { tail -30 $out/build.log; exit 1; }
 mkdir -p $out/corpus/case $out/corpus/checkpoint $out/findings
-cp cases/*.xml $out/corpus/case/
+cp cases/*.xml tests/fuzz/*.xml $out/corpus/case/
 { cat tests/fuzz/case.dict; "$shoal" params --markdown | awk -F'`' '/^\| `/ {printf "\"%s\"\n", $2}'; } > $out/case.dict
 run=$(mktemp -d)
 "$shoal" run cases/PatchTest2D.xml -o "$run/r" --quiet --max-steps 3 > /dev/null 2>&1 || true

@@ -1,5 +1,6 @@
 // What a case file says, as plain validated data (SI units). Nothing downstream touches XML.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,29 @@ struct FluidSpec : BoxSpec {
   double amplitude = 0;
 };
 
+// A drawing on a lattice, as a DualSPHysics case defines its geometry (case/lattice_drawing.hpp places
+// the particles; case/dualsphysics_reader.cpp reads it).
+enum BoxFaces : unsigned {
+  kFaceLeft = 1, kFaceRight = 2, kFaceFront = 4, kFaceBack = 8, kFaceBottom = 16, kFaceTop = 32,
+  kFaceSolid = 64,  // every node of the box
+};
+
+struct DrawOp {
+  enum class Kind : std::uint8_t { Void, Fluid, Bound };
+  Kind kind = Kind::Fluid;
+  int mk = 0;           // DualSPHysics' mk of the fluid or boundary drawn
+  Vec3d min, max;       // the box, after the command's transformation (a translation)
+  unsigned faces = kFaceSolid;
+  SourceRef src;
+};
+
+struct LatticeDrawing {
+  double dp = 0;
+  Vec3d pointmin, pointmax;  // the lattice's corners; pointmin.y == pointmax.y in 2D
+  std::vector<DrawOp> ops;
+  bool empty() const { return ops.empty(); }
+};
+
 struct GeometrySpec {
   BoxSpec domain;                  // particles leaving it are excluded (on a periodic axis they re-enter)
   bool periodic[3] = {false, false, false};  // x, y, z
@@ -72,6 +96,7 @@ struct GeometrySpec {
   std::vector<TankSpec> tanks;     // walls
   std::vector<SolidSpec> solids;   // solid boxes filled with boundary particles
   std::vector<SlopeSpec> slopes;   // sloping walls (2D)
+  LatticeDrawing drawing;          // a DualSPHysics case's drawing (then the lists above are empty)
 };
 
 struct GaugeSpec {
@@ -99,6 +124,7 @@ struct CaseSpec {
   std::vector<MotionSpec> motions;
   std::vector<DampingZone> damping;
   GaugeSet gauges;
+  std::vector<std::string> notes;  // what the loader ignored or changed, for the run log and `shoal check`
 };
 
 }  // namespace shoal

@@ -6,6 +6,7 @@
 #include <tuple>
 #include <vector>
 
+#include "case/lattice_drawing.hpp"
 #include "shoal/core/error.hpp"
 #include "shoal/physics/eos.hpp"
 
@@ -107,6 +108,53 @@ void for_each_wall_point(const TankSpec& t, double dp, int dim, F f) {
         if (x.in_wall[i] || y.in_wall[j] || z.in_wall[k]) f(Vec3d(x.at[i], y.at[j], z.at[k]));
 }
 
+// The density of water at depth surface - z (rho0 above the surface or with a uniform start).
+double start_density(const Constants& c, double z, double surface) {
+  if (!c.hydrostatic_init || surface <= z) return c.rho0;
+  const double pressure = c.rho0 * std::abs(c.gravity.z) * (surface - z);
+  return c.rho0 * std::pow(1.0 + pressure / c.b, 1.0 / c.gamma);
+}
+
+// A DualSPHysics drawing (case/lattice_drawing.hpp): boundary nodes first, then fluid, each in node order.
+// Hydrostatic start: a fluid particle below the top of its water column (+ dp/2, as Shoal's boxes); a wall
+// particle below the highest column within one kernel support across, so walls beside water push back on it.
+Particles particles_of_drawing(const CaseSpec& spec, const Constants& c) {
+  const LatticeDrawing& d = spec.geometry.drawing;
+  const LatticeNodes nodes = rasterize(d);
+  const long nx = nodes.n[0], ny = nodes.n[1], nz = nodes.n[2];
+  const auto is = [&](long i, long j, long k, DrawOp::Kind kind) {
+    const std::int32_t o = nodes.at(i, j, k);
+    return o >= 0 && d.ops[std::size_t(o)].kind == kind;
+  };
+  std::vector<double> top(std::size_t(nx * ny), -1e300);  // each column's water surface
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i)
+        if (is(i, j, k, DrawOp::Kind::Fluid)) top[std::size_t(i + nx * j)] = nodes.node(i, j, k, d).z + 0.5 * d.dp;
+  const long reach = long(std::ceil(c.support() / d.dp));
+  Particles parts;
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i) {
+        if (!is(i, j, k, DrawOp::Kind::Bound)) continue;
+        double surface = -1e300;
+        for (long jj = std::max(0L, j - reach); jj <= std::min(ny - 1, j + reach); ++jj)
+          for (long ii = std::max(0L, i - reach); ii <= std::min(nx - 1, i + reach); ++ii)
+            surface = std::max(surface, top[std::size_t(ii + nx * jj)]);
+        const Vec3d p = nodes.node(i, j, k, d);
+        parts.push(p, Vec3f(), real(start_density(c, p.z, surface)), kFixedBound, std::uint32_t(parts.size()));
+      }
+  for (long k = 0; k < nz; ++k)
+    for (long j = 0; j < ny; ++j)
+      for (long i = 0; i < nx; ++i) {
+        if (!is(i, j, k, DrawOp::Kind::Fluid)) continue;
+        const Vec3d p = nodes.node(i, j, k, d);
+        parts.push(p, Vec3f(), real(start_density(c, p.z, top[std::size_t(i + nx * j)])), kFluid,
+                   std::uint32_t(parts.size()));
+      }
+  return parts;
+}
+
 }  // namespace
 
 long lattice_count(double length, double dp) {
@@ -116,6 +164,7 @@ long lattice_count(double length, double dp) {
 }
 
 Particles generate_particles(const CaseSpec& spec, const Constants& c) {
+  if (!spec.geometry.drawing.empty()) return particles_of_drawing(spec, c);
   const int dim = spec.dim;
   const double dp = c.dp;
   const auto& geo = spec.geometry;
@@ -138,11 +187,7 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
   // Hydrostatic density from the surface of the fluid box above. A wall particle takes the pressure of
   // the water beside or above it: under a fluid box (within its plan area) or beside it (within 2h of its
   // sides and above its bottom); elsewhere rho0, so that walls do not push on water that is not there.
-  const auto density_at = [&](const Vec3d& p, double surface) {
-    if (!c.hydrostatic_init || surface <= p.z) return c.rho0;
-    const double pressure = c.rho0 * std::abs(c.gravity.z) * (surface - p.z);
-    return c.rho0 * std::pow(1.0 + pressure / c.b, 1.0 / c.gamma);
-  };
+  const auto density_at = [&](const Vec3d& p, double surface) { return start_density(c, p.z, surface); };
   const auto wall_surface = [&](const Vec3d& p) {
     double top = -1e300;
     for (const auto& f : geo.fluid) {
@@ -222,6 +267,12 @@ Particles generate_particles(const CaseSpec& spec, const Constants& c) {
 namespace shoal {
 
 double estimate_particle_count(const CaseSpec& spec, double dp) {
+  if (!spec.geometry.drawing.empty()) {  // exact: the drawing at this dp
+    LatticeDrawing d = spec.geometry.drawing;
+    d.dp = dp;
+    const DrawnExtent x = drawn_extent(d, rasterize(d));
+    return double(x.fluid + x.bound);
+  }
   const int dim = spec.dim;
   const auto count = [&](const Vec3d& min, const Vec3d& max) {
     const Vec3d s = max - min;

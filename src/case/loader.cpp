@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "case/dualsphysics_reader.hpp"
 #include "shoal/core/error.hpp"
 
 namespace shoal {
@@ -355,6 +356,7 @@ struct Reader {
 
 CaseSpec parse(tinyxml2::XMLDocument& doc, const std::string& file,
                const std::vector<std::pair<std::string, std::string>>& overrides) {
+  if (is_dualsphysics_case(doc)) return read_dualsphysics_case(doc, file, overrides);
   Reader r;
   r.file = file;
   const XMLElement* root = doc.RootElement();

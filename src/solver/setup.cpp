@@ -33,6 +33,7 @@ SimulationSetup make_setup(const CaseSpec& spec) {
     throw CaseError(p.value(key).origin, 0, "parameter '" + key + "'", msg, hint);
   };
   SimulationSetup s;
+  s.warnings = spec.notes;  // what the loader left out (a DualSPHysics case's keys Shoal does not need)
   Constants& c = s.constants;
   c.dim = spec.dim;
   c.dp = p.number("dp");

@@ -1,0 +1,472 @@
+#include "case/dualsphysics_reader.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "case/lattice_drawing.hpp"
+#include "shoal/core/error.hpp"
+
+namespace shoal {
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+// An element DualSPHysics' files switch off by a leading underscore (`<_hdp .../>`) is not read.
+bool switched_off(const XMLElement* e) { return e->Name()[0] == '_'; }
+
+std::string trim(std::string s) {
+  const auto a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+bool parse_number(const std::string& text, double& x) {
+  const std::string t = trim(text);
+  char* end = nullptr;
+  x = std::strtod(t.c_str(), &end);
+  return !t.empty() && *end == '\0' && std::isfinite(x);
+}
+
+// The execution parameters of DualSPHysics that Shoal's table lacks: what leaving each out means. `at` is the
+// only value that can be left out without changing the run (empty: any value).
+struct ForeignKey {
+  const char* at;
+  const char* why;
+};
+const std::map<std::string, ForeignKey>& foreign_keys() {
+  static const std::map<std::string, ForeignKey> keys = {
+      {"SavePosDouble", {"", "output precision only (Shoal's frames keep positions in double)"}},
+      {"TimeOutExtra", {"", "extra output of floating bodies and gauges only"}},
+      {"WrnPartsOut", {"", "a warning threshold only (Shoal reports every excluded particle in excluded.csv)"}},
+      {"PartsOutMax", {"", "Shoal does not stop on a fraction of excluded particles; it lists them in excluded.csv"}},
+      {"RigidAlgorithm", {"", "floating bodies only, and the case has none"}},
+      {"FtPause", {"", "floating bodies only, and the case has none"}},
+      {"FtIgnoreRadius", {"", "floating bodies only, and the case has none"}},
+      {"SlipMode", {"", "mDBC only, and Boundary is DBC"}},
+      {"Boundary", {"1", "only DBC walls exist (mDBC is issue 33)"}},
+      {"NoPenetration", {"0", "mDBC only"}},
+      {"DtFixedFile", {"NONE", "a time step from a file is not supported"}},
+      {"DtAllParticles", {"0", "the time step from the velocity of every particle is not supported"}},
+      {"MinFluidStop", {"0", "stopping on a minimum fluid fraction is not supported"}},
+      {"IncZ", {"0", "an increase of the domain along z is not supported; write it in <simulationdomain>"}},
+      {"XPeriodicIncZ", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"XPeriodicIncY", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"YPeriodicIncX", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"YPeriodicIncZ", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"ZPeriodicIncX", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"ZPeriodicIncY", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"XYPeriodic", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"XZPeriodic", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"YZPeriodic", {"0", "periodic conditions are not read from DualSPHysics cases yet"}},
+      {"DomainFixed", {"", "superseded by <simulationdomain>, which Shoal reads"}},
+  };
+  return keys;
+}
+
+struct DsphReader {
+  std::string file;
+  CaseSpec spec;
+  // The drawing state of <mainlist>: what a shape draws, and the translation applied to it.
+  DrawOp::Kind kind = DrawOp::Kind::Fluid;
+  int mk = 0;
+  Vec3d offset;
+  int bound_count = 240, fluid_count = 10;  // <mkconfig>
+  std::vector<std::pair<std::string, std::string>> computed;  // auto rules resolved after the overrides
+  const XMLElement* domain_e = nullptr;
+
+  [[noreturn]] void fail(const XMLElement* e, const std::string& msg, const std::string& hint = "") const {
+    throw CaseError(file, e ? e->GetLineNum() : 0, e ? "<" + std::string(e->Name()) + ">" : "", msg, hint);
+  }
+  [[noreturn]] void unsupported(const XMLElement* e, const std::string& what) const {
+    fail(e, "not supported in DualSPHysics cases yet: " + what,
+         "write the case in Shoal's format (docs/xml-reference.md) or leave the element out");
+  }
+  void note(const XMLElement* e, const std::string& msg) {
+    spec.notes.push_back("note: " + file + ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + ">: " + msg);
+  }
+  void check_attributes(const XMLElement* e, std::vector<std::string> allowed) const {
+    allowed.insert(allowed.end(), {"comment", "units_comment"});
+    for (auto* a = e->FirstAttribute(); a; a = a->Next())
+      if (std::find(allowed.begin(), allowed.end(), a->Name()) == allowed.end())
+        fail(e, "unknown attribute '" + std::string(a->Name()) + "'", "known here: " + join(allowed));
+  }
+  static std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  }
+  std::string text_of(const XMLElement* e, const char* attr) const {
+    const char* v = e->Attribute(attr);
+    if (!v) fail(e, std::string("missing attribute '") + attr + "'");
+    return v;
+  }
+  double number(const XMLElement* e, const char* attr) const {
+    double x = 0;
+    if (!parse_number(text_of(e, attr), x))
+      fail(e, std::string("attribute '") + attr + "': '" + e->Attribute(attr) + "' is not a number");
+    if (std::abs(x) > 1e6) fail(e, std::string("attribute '") + attr + "' is beyond +-1e6", "write metres");
+    return x;
+  }
+  Vec3d xyz(const XMLElement* e) const { return Vec3d(number(e, "x"), number(e, "y"), number(e, "z")); }
+  const XMLElement* child(const XMLElement* e, const char* name) const {
+    const XMLElement* c = e->FirstChildElement(name);
+    if (!c) fail(e, std::string("missing <") + name + ">");
+    return c;
+  }
+  bool flag(const XMLElement* e, const char* attr) const {
+    const char* v = e->Attribute(attr);
+    if (!v) return false;
+    const std::string t = v;
+    if (t == "true" || t == "1") return true;
+    if (t == "false" || t == "0") return false;
+    fail(e, std::string("attribute '") + attr + "': '" + t + "' must be true or false");
+  }
+  void set(const std::string& key, const std::string& value, const XMLElement* e) {
+    spec.params.set(key, value, file, e->GetLineNum());
+  }
+
+  void constants(const XMLElement* e) {
+    check_attributes(e, {});
+    bool hdp = false;
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) hdp |= std::string(c->Name()) == "hdp";
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      const std::string n = c->Name();
+      if (n == "gravity") {
+        check_attributes(c, {"x", "y", "z"});
+        const Vec3d g = xyz(c);
+        std::ostringstream os;
+        os.precision(17);
+        os << g.x << ' ' << g.y << ' ' << g.z;
+        set("gravity", os.str(), c);
+      } else if (n == "lattice") {
+        check_attributes(c, {"bound", "fluid"});
+        for (const char* a : {"bound", "fluid"})
+          if (c->Attribute(a) && std::string(c->Attribute(a)) != "1")
+            unsupported(c, std::string(a) + " lattice " + c->Attribute(a) + " (only the cubic lattice 1)");
+      } else if (n == "rhopgradient") {
+        check_attributes(c, {"value"});
+        const std::string v = trim(text_of(c, "value"));
+        if (v == "3") unsupported(c, "rhopgradient 3 (density from the maximum water height)");
+        set("rhopgradient", v, c);
+      } else if (n == "hswl" || n == "speedsystem" || n == "speedsound" || n == "h" || n == "b" ||
+                 n == "massbound" || n == "massfluid") {
+        check_attributes(c, {"value", "auto"});
+        if (flag(c, "auto")) continue;
+        if (n == "hswl") set("hswl", text_of(c, "value"), c);
+        else if (n == "speedsound") set("speedsound", text_of(c, "value"), c);
+        else if (n == "speedsystem") computed.push_back({"speedsystem", text_of(c, "value")});
+        else unsupported(c, "<" + n + "> with auto=\"false\" (Shoal computes " + n + " from dp, hdp and c0)");
+      } else if (n == "rhop0" || n == "gamma" || n == "coefsound" || n == "cflnumber" || n == "coefh" || n == "hdp") {
+        check_attributes(c, {"value"});
+        if (n == "coefh" && hdp) continue;  // hdp, when given, decides h
+        const char* key = n == "rhop0" ? "rho0" : n == "cflnumber" ? "CFLnumber" : c->Name();
+        set(key, text_of(c, "value"), c);
+      } else {
+        fail(c, "unknown element inside <constantsdef>",
+             "known: gravity, rhop0, rhopgradient, hswl, gamma, speedsystem, coefsound, speedsound, coefh, hdp, "
+             "cflnumber, lattice, h, b, massbound, massfluid");
+      }
+    }
+  }
+
+  unsigned box_faces(const XMLElement* e) const {
+    const XMLElement* f = child(e, "boxfill");
+    const std::string text = f->GetText() ? f->GetText() : "";
+    unsigned faces = 0;
+    std::istringstream in(text);
+    std::string word;
+    while (std::getline(in, word, '|')) {
+      word = trim(word);
+      if (word == "solid" || word == "all") faces |= kFaceSolid;
+      else if (word == "left") faces |= kFaceLeft;
+      else if (word == "right") faces |= kFaceRight;
+      else if (word == "front") faces |= kFaceFront;
+      else if (word == "back") faces |= kFaceBack;
+      else if (word == "bottom") faces |= kFaceBottom;
+      else if (word == "top") faces |= kFaceTop;
+      else fail(f, "'" + word + "' is not a face", "solid, all, left, right, front, back, bottom, top, joined by |");
+    }
+    if (!faces) fail(f, "no face given", "e.g. <boxfill>bottom | left | right</boxfill>");
+    return faces;
+  }
+
+  void draw_box(const XMLElement* e) {
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string n = c->Name();
+      if (n == "layers") unsupported(c, "<layers> of a box (draw each layer as its own box)");
+      if (n != "boxfill" && n != "point" && n != "size" && n != "endpoint" && !switched_off(c))
+        fail(c, "unknown element inside <drawbox>", "known: boxfill, point, size, endpoint");
+    }
+    check_attributes(e, {});
+    DrawOp op;
+    op.kind = kind;
+    op.mk = mk;
+    op.faces = box_faces(e);
+    const XMLElement* p = child(e, "point");
+    check_attributes(p, {"x", "y", "z"});
+    op.min = xyz(p) + offset;
+    if (const XMLElement* s = e->FirstChildElement("size")) {
+      check_attributes(s, {"x", "y", "z"});
+      op.max = op.min + xyz(s);
+    } else if (const XMLElement* q = e->FirstChildElement("endpoint")) {
+      check_attributes(q, {"x", "y", "z"});
+      op.max = xyz(q) + offset;
+    } else {
+      fail(e, "missing <size> or <endpoint>");
+    }
+    if (op.max.x < op.min.x || op.max.y < op.min.y || op.max.z < op.min.z)
+      fail(e, "the box has a negative size", "give a size >= 0 on every axis");
+    op.src = {file, e->GetLineNum()};
+    spec.geometry.drawing.ops.push_back(op);
+  }
+
+  void mainlist(const XMLElement* e) {
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      const std::string n = c->Name();
+      if (n == "setshapemode" || n == "shapeout") {
+        continue;  // what GenCase writes as VTK shapes: no particle depends on it
+      } else if (n == "setdrawmode") {
+        check_attributes(c, {"mode"});
+        if (text_of(c, "mode") != "full") unsupported(c, "draw mode '" + text_of(c, "mode") + "' (only full)");
+      } else if (n == "setmkfluid" || n == "setmkbound") {
+        check_attributes(c, {"mk"});
+        const double v = number(c, "mk");
+        const bool fluid = n == "setmkfluid";
+        const int limit = fluid ? fluid_count : bound_count;
+        if (v != std::floor(v) || v < 0 || v >= limit)
+          fail(c, "mk " + text_of(c, "mk") + " is out of range [0, " + std::to_string(limit - 1) + "]",
+               "the range is set by <mkconfig " + std::string(fluid ? "fluidcount" : "boundcount") + ">");
+        kind = fluid ? DrawOp::Kind::Fluid : DrawOp::Kind::Bound;
+        mk = int(v);
+      } else if (n == "setmkvoid") {
+        check_attributes(c, {});
+        kind = DrawOp::Kind::Void;
+      } else if (n == "matrixreset") {
+        offset = Vec3d();
+      } else if (n == "move") {
+        check_attributes(c, {"x", "y", "z"});
+        offset = offset + xyz(c);
+      } else if (n == "drawbox") {
+        draw_box(c);
+      } else if (n == "rotate" || n == "rotateline" || n == "rotateadv" || n == "scale") {
+        unsupported(c, "<" + n + "> (only translations: <move> and <matrixreset>)");
+      } else if (n == "drawprism" || n == "drawcylinder" || n == "fillbox" || n == "drawbeach" || n == "drawsphere") {
+        unsupported(c, "<" + n + "> (boxes only so far)");
+      } else if (n.rfind("drawfile", 0) == 0) {
+        unsupported(c, "<" + n + "> (geometry from a file); convert the geometry to boxes or use Shoal's format");
+      } else {
+        unsupported(c, "the GenCase command <" + n + ">");
+      }
+    }
+  }
+
+  void geometry(const XMLElement* e) {
+    const XMLElement* def = child(e, "definition");
+    check_attributes(def, {"dp"});
+    set("dp", text_of(def, "dp"), def);
+    for (auto* c = def->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (!switched_off(c) && std::string(c->Name()) != "pointmin" && std::string(c->Name()) != "pointmax" &&
+          std::string(c->Name()) != "pointref")
+        fail(c, "unknown element inside <definition>", "known: pointref, pointmin, pointmax");
+    LatticeDrawing& d = spec.geometry.drawing;
+    d.pointmin = xyz(child(def, "pointmin"));
+    d.pointmax = xyz(child(def, "pointmax"));
+    spec.dim = d.pointmin.y == d.pointmax.y ? 2 : 3;
+    if (const XMLElement* ref = def->FirstChildElement("pointref")) {
+      const Vec3d r = xyz(ref);
+      const double dp = number(def, "dp");
+      for (double off : {d.pointmin.x - r.x, d.pointmin.y - r.y, d.pointmin.z - r.z})
+        if (std::abs(off / dp - std::round(off / dp)) > 1e-6)
+          unsupported(ref, "a pointref off the lattice of pointmin (pointmin - pointref must be whole dp)");
+    }
+    const XMLElement* commands = child(e, "commands");
+    for (auto* c = commands->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      if (std::string(c->Name()) != "mainlist") unsupported(c, "command lists other than <mainlist>");
+      mainlist(c);
+    }
+    if (d.ops.empty()) fail(commands, "draws nothing", "a case needs a <drawbox> of fluid");
+  }
+
+  void parameters(const XMLElement* e) {
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      const std::string n = c->Name();
+      if (n == "simulationdomain") {
+        domain_e = c;
+        continue;
+      }
+      if (n != "parameter") fail(c, "unknown element inside <parameters>", "known: parameter, simulationdomain");
+      check_attributes(c, {"key", "value"});
+      const std::string key = text_of(c, "key"), value = trim(text_of(c, "value"));
+      if (find_parameter(key)) {
+        set(key, value, c);
+        continue;
+      }
+      const auto it = foreign_keys().find(key);
+      if (it == foreign_keys().end()) set(key, value, c);  // the table's own error: unknown key, did you mean
+      const ForeignKey& f = it->second;
+      double a = 0, b = 0;
+      const bool same = std::string(f.at).empty() || value == f.at ||
+                        (parse_number(value, a) && parse_number(f.at, b) && a == b);
+      if (!same) fail(c, "parameter '" + key + "' = " + value + ": " + f.why, std::string("set it to ") + f.at + " or remove it");
+      note(c, "parameter '" + key + "' left out: " +
+                  (std::string(f.at).empty() ? std::string(f.why)
+                                             : std::string("its value ") + f.at + " is the one that changes nothing (" + f.why + ")"));
+    }
+  }
+
+  void special(const XMLElement* e) {
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      const std::string n = c->Name();
+      if (n == "gauges") note(c, "the gauges are not read from DualSPHysics cases yet (they do not change the flow); "
+                                 "write them in Shoal's <gauges> to measure");
+      else unsupported(c, "<special><" + n + "> (wave paddles, damping and the rest come next)");
+    }
+  }
+
+  void read(const XMLElement* root) {
+    check_attributes(root, {"name"});
+    const XMLElement* casedef = child(root, "casedef");
+    for (auto* c = casedef->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      const std::string n = c->Name();
+      if (n == "mkconfig") {
+        check_attributes(c, {"boundcount", "fluidcount"});
+        if (c->Attribute("boundcount")) bound_count = int(number(c, "boundcount"));
+        if (c->Attribute("fluidcount")) fluid_count = int(number(c, "fluidcount"));
+        for (auto* o = c->FirstChildElement(); o; o = o->NextSiblingElement())
+          if (!switched_off(o)) unsupported(o, "<mkconfig> entries");
+      } else if (n != "constantsdef" && n != "geometry") {
+        unsupported(c, "<casedef><" + n + "> (motions, floatings, initials, normals come next)");
+      }
+    }
+    constants(child(casedef, "constantsdef"));
+    geometry(child(casedef, "geometry"));
+    const XMLElement* execution = child(root, "execution");
+    for (auto* c = execution->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (switched_off(c)) continue;
+      const std::string n = c->Name();
+      if (n == "parameters") parameters(c);
+      else if (n == "special") special(c);
+      else unsupported(c, "<execution><" + n + ">");
+    }
+    for (auto* c = root->FirstChildElement(); c; c = c->NextSiblingElement())
+      if (!switched_off(c) && std::string(c->Name()) != "casedef" && std::string(c->Name()) != "execution")
+        fail(c, "unknown element inside <case>", "known: casedef, execution");
+  }
+
+  // After the overrides: the lattice at the final dp, the domain and hswl from what it draws.
+  void resolve(const std::vector<std::pair<std::string, std::string>>& overrides) {
+    LatticeDrawing& d = spec.geometry.drawing;
+    d.dp = spec.params.number("dp");
+    const LatticeNodes nodes = rasterize(d);
+    const DrawnExtent x = drawn_extent(d, nodes);
+    if (x.fluid == 0) throw CaseError(file, d.ops.front().src.line, "<mainlist>", "draws no fluid particle",
+                                      "draw a box after <setmkfluid>");
+    const auto overridden = [&](const char* key) {
+      for (const auto& o : overrides) if (o.first == key) return true;
+      return false;
+    };
+    // hswl auto: the height of the drawn water, its top particle to its lowest plus one dp (the column the
+    // particles stand for, as Shoal's fluid boxes), so c0 = coefsound sqrt(|g| hswl).
+    if (!spec.params.given("hswl") && !overridden("hswl")) {
+      std::ostringstream os;
+      os.precision(17);
+      os << x.fluid_max.z - x.fluid_min.z + d.dp;
+      spec.params.set("hswl", os.str(), "auto (the drawn fluid's height)", 0);
+    }
+    for (const auto& [key, value] : computed)
+      if (key == "speedsystem" && !spec.params.given("speedsound") && !overridden("speedsound")) {
+        double v = 0;
+        parse_number(value, v);
+        std::ostringstream os;
+        os.precision(17);
+        os << spec.params.number("coefsound") * v;
+        spec.params.set("speedsound", os.str(), "speedsystem x coefsound", 0);
+      }
+    BoxSpec& dom = spec.geometry.domain;
+    dom.min = x.min;
+    dom.max = x.max;
+    dom.src = {file, domain_e ? domain_e->GetLineNum() : 0};
+    if (domain_e) {
+      const char* ends[2] = {"posmin", "posmax"};
+      for (int side = 0; side < 2; ++side) {
+        const XMLElement* b = domain_e->FirstChildElement(ends[side]);
+        if (!b) continue;
+        check_attributes(b, {"x", "y", "z"});
+        const char* axes[3] = {"x", "y", "z"};
+        for (int a = 0; a < 3; ++a) {
+          const char* t = b->Attribute(axes[a]);
+          if (!t) continue;
+          const double lo = a == 0 ? x.min.x : a == 1 ? x.min.y : x.min.z;
+          const double hi = a == 0 ? x.max.x : a == 1 ? x.max.y : x.max.z;
+          double v = 0;
+          if (!domain_bound(t, lo, hi, side == 1, v))
+            fail(b, std::string("attribute '") + axes[a] + "': '" + t + "' is not a domain bound",
+                 "default, default + 50%, default - 0.1 or a number");
+          (side == 0 ? (a == 0 ? dom.min.x : a == 1 ? dom.min.y : dom.min.z)
+                     : (a == 0 ? dom.max.x : a == 1 ? dom.max.y : dom.max.z)) = v;
+        }
+      }
+    }
+    // Shoal excludes a particle that leaves the domain's open box: the drawn particles on its edge stay in.
+    const double margin = 0.5 * d.dp;
+    dom.min = dom.min - Vec3d(margin, spec.dim == 3 ? margin : 0.0, margin);
+    dom.max = dom.max + Vec3d(margin, spec.dim == 3 ? margin : 0.0, margin);
+    if (spec.dim == 2) { dom.min.y = 0; dom.max.y = 0; }
+  }
+};
+
+}  // namespace
+
+bool domain_bound(const std::string& raw, double lo, double hi, bool upper, double& out) {
+  std::string t;
+  for (char c : raw) if (c != ' ' && c != '\t') t += c;
+  if (parse_number(t, out)) return true;
+  if (t.rfind("default", 0) != 0) return false;
+  out = upper ? hi : lo;
+  std::string rest = t.substr(7);
+  if (rest.empty()) return true;
+  const char sign = rest[0];
+  if (sign != '+' && sign != '-') return false;
+  rest = rest.substr(1);
+  const bool percent = !rest.empty() && rest.back() == '%';
+  if (percent) rest.pop_back();
+  double v = 0;
+  if (!parse_number(rest, v) || v < 0) return false;
+  const double delta = percent ? v / 100 * (hi - lo) : v;
+  out += sign == '+' ? delta : -delta;
+  return true;
+}
+
+bool is_dualsphysics_case(const tinyxml2::XMLDocument& doc) {
+  const XMLElement* root = doc.RootElement();
+  return root && std::string(root->Name()) == "case" && root->FirstChildElement("casedef");
+}
+
+CaseSpec read_dualsphysics_case(const tinyxml2::XMLDocument& doc, const std::string& file,
+                                const std::vector<std::pair<std::string, std::string>>& overrides) {
+  DsphReader r;
+  r.file = file;
+  r.spec.file = file;
+  std::string stem = std::filesystem::path(file).stem().string();
+  if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, "_Def") == 0) stem.resize(stem.size() - 4);
+  r.spec.name = stem.empty() ? "case" : stem;
+  r.read(doc.RootElement());
+  for (const auto& [key, value] : overrides) r.spec.params.set(key, value, "--set " + key, 0);
+  r.spec.params.fill_defaults(file);
+  r.resolve(overrides);
+  return r.spec;
+}
+
+}  // namespace shoal

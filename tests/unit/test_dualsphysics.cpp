@@ -1,0 +1,228 @@
+// DualSPHysics case definitions read directly (issue 36): the lattice rule against GenCase's own particle
+// counts, the `auto` constants, the <simulationdomain> forms, and a clear refusal of what is not supported.
+// References: the particle counts GenCase (DualSPHysics 5.4) gives for its two dam-break examples, measured with
+// the peer's binary (../shared/dualsphysics-cases/README.md): CaseDambreakVal2D 21,001 = 1,001 boundary + 20,000
+// fluid; CaseDambreak 171,496 at dp 0.0085 and 193,984 + 1,228,400 at dp 0.004. Exact counts: a particle more or
+// less is a different lattice rule. The examples are read from ../shared (LGPL files kept outside the project);
+// where that folder is absent the count tests skip and say so, the rest use small cases written here.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "case/dualsphysics_reader.hpp"
+#include "case/lattice_drawing.hpp"
+#include "case/loader.hpp"
+#include "shoal/core/error.hpp"
+#include "solver/simulation.hpp"
+
+namespace shoal {
+namespace {
+
+std::string examples_dir() {
+  if (const char* d = std::getenv("SHOAL_DSPH_CASES")) return d;
+  return std::string(SHOAL_SOURCE_DIR) + "/../shared/dualsphysics-cases";
+}
+
+#define SKIP_WITHOUT_EXAMPLES(file)                                                                       \
+  if (!std::filesystem::exists(examples_dir() + "/" + file))                                             \
+  GTEST_SKIP() << "DualSPHysics' example " << file << " is not at " << examples_dir()                    \
+               << " (set SHOAL_DSPH_CASES to the folder of ../shared/dualsphysics-cases)"
+
+struct Counts {
+  long fluid = 0, bound = 0;
+};
+Counts counts_of(const Particles& p) {
+  Counts c;
+  for (std::size_t i = 0; i < p.size(); ++i) (p.type[i] == kFluid ? c.fluid : c.bound) += 1;
+  return c;
+}
+
+TEST(DualSphysics, TwoDimensionalExampleGivesGenCaseCount) {
+  SKIP_WITHOUT_EXAMPLES("CaseDambreakVal2D_Def.xml");
+  Simulation sim(load_case(examples_dir() + "/CaseDambreakVal2D_Def.xml"));
+  EXPECT_EQ(sim.setup().constants.dim, 2);
+  const Counts c = counts_of(sim.particles());
+  EXPECT_EQ(c.bound, 1001);
+  EXPECT_EQ(c.fluid, 20000);
+  // hswl auto: the drawn water's height (2 m: particles at z = 0.01 ... 2.00, plus one dp), c0 = 20 sqrt(g hswl)
+  EXPECT_NEAR(sim.setup().constants.hswl, 2.0, 1e-12);
+  EXPECT_NEAR(sim.setup().constants.c0, 20 * std::sqrt(9.81 * 2.0), 1e-9);
+  EXPECT_NEAR(sim.setup().constants.h, std::sqrt(2.0) * 0.01, 1e-12);  // coefh 1: h = coefh sqrt(2) dp in 2D
+}
+
+TEST(DualSphysics, ThreeDimensionalExampleGivesGenCaseCounts) {
+  SKIP_WITHOUT_EXAMPLES("CaseDambreak_Def.xml");
+  const CaseSpec spec = load_case(examples_dir() + "/CaseDambreak_Def.xml");
+  EXPECT_EQ(spec.dim, 3);
+  const auto count = [&](double dp) {
+    LatticeDrawing d = spec.geometry.drawing;
+    d.dp = dp;
+    const DrawnExtent x = drawn_extent(d, rasterize(d));
+    return Counts{x.fluid, x.bound};
+  };
+  const Counts at_default = count(0.0085);
+  EXPECT_EQ(at_default.fluid + at_default.bound, 171496);
+  const Counts fine = count(0.004);  // ties of the rounding (x - pointmin)/dp = k + 1/2 go up here
+  EXPECT_EQ(fine.bound, 193984);
+  EXPECT_EQ(fine.fluid, 1228400);
+  Simulation sim(load_case(examples_dir() + "/CaseDambreak_Def.xml"));  // the generator places the same nodes
+  const Counts c = counts_of(sim.particles());
+  EXPECT_EQ(c.fluid, at_default.fluid);
+  EXPECT_EQ(c.bound, at_default.bound);
+}
+
+TEST(DualSphysics, ExampleRunsWithItsOwnParameters) {
+  SKIP_WITHOUT_EXAMPLES("CaseDambreakVal2D_Def.xml");
+  Simulation sim(load_case(examples_dir() + "/CaseDambreakVal2D_Def.xml", {{"dp", "0.04"}}));
+  RunOptions opt;
+  opt.max_steps = 20;
+  opt.quiet = true;
+  opt.output_without_files = true;
+  const RunSummary s = sim.run(opt);
+  EXPECT_EQ(s.status, "finished") << s.message;
+  EXPECT_EQ(s.excluded_density + s.excluded_position, 0u);
+  // its own parameters, read from <execution><parameters>: Verlet, Wendland, artificial 0.02, Fourtakas 0.1
+  const Formulation& f = sim.setup().formulation;
+  EXPECT_EQ(f.step, StepAlgorithm::Verlet);
+  EXPECT_EQ(f.kernel, KernelKind::Wendland);
+  EXPECT_EQ(f.visco_value, 0.02);
+  EXPECT_EQ(f.diffusion, DiffusionKind(2));
+}
+
+// A small case in DualSPHysics' format, written here: a 2D tank drawn as faces, fluid as a solid box.
+std::string dsph_case(const std::string& constants_extra = "", const std::string& commands_extra = "",
+                      const std::string& params_extra = "", const std::string& domain = "") {
+  return "<case><casedef><constantsdef>"
+         "<gravity x=\"0\" y=\"0\" z=\"-9.81\"/><rhop0 value=\"1000\"/><gamma value=\"7\"/>"
+         "<coefsound value=\"10\"/><coefh value=\"1.0\"/><cflnumber value=\"0.2\"/>" + constants_extra +
+         "</constantsdef><mkconfig boundcount=\"240\" fluidcount=\"9\"/><geometry>"
+         "<definition dp=\"0.05\"><pointmin x=\"-0.5\" y=\"0\" z=\"-0.5\"/><pointmax x=\"2\" y=\"0\" z=\"2\"/></definition>"
+         "<commands><mainlist><setdrawmode mode=\"full\"/><setmkfluid mk=\"0\"/>"
+         "<drawbox><boxfill>solid</boxfill><point x=\"0\" y=\"-1\" z=\"0\"/><size x=\"0.5\" y=\"2\" z=\"0.5\"/></drawbox>"
+         "<setmkbound mk=\"0\"/>"
+         "<drawbox><boxfill>bottom | left | right</boxfill><point x=\"0\" y=\"-1\" z=\"0\"/><size x=\"1\" y=\"2\" z=\"1\"/></drawbox>" +
+         commands_extra + "</mainlist></commands></geometry></casedef><execution><parameters>"
+         "<parameter key=\"TimeMax\" value=\"0.1\"/><parameter key=\"TimeOut\" value=\"0.05\"/>"
+         "<parameter key=\"Visco\" value=\"0.01\"/>" + params_extra +
+         domain + "</parameters></execution></case>";
+}
+
+std::string error_of(const std::string& xml) {
+  try {
+    Simulation sim(load_case_from_string(xml, "dsph.xml"));
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DualSphysics, BoxFacesAndLaterCommandsDrawOverEarlierOnes) {
+  Simulation sim(load_case_from_string(dsph_case(), "dsph.xml"));
+  const Counts c = counts_of(sim.particles());
+  // nodes at -0.5 + 0.05 k: the fluid box covers 11 x 11 nodes, the walls (x = 0 and x = 1, 21 nodes high;
+  // the floor 21 long) take the fluid's first column and row
+  EXPECT_EQ(c.bound, 21 + 20 + 20);
+  EXPECT_EQ(c.fluid, 10 * 10);
+  const LatticeDrawing& d = load_case_from_string(dsph_case(), "dsph.xml").geometry.drawing;
+  EXPECT_EQ(d.ops.size(), 2u);
+  EXPECT_EQ(d.ops[1].faces, unsigned(kFaceBottom | kFaceLeft | kFaceRight));
+  // a void box clears what was drawn; <move> shifts what follows, <matrixreset> ends it
+  Simulation voided(load_case_from_string(dsph_case("", "<setmkvoid/><move x=\"0.2\" y=\"0\" z=\"0\"/>"
+      "<drawbox><boxfill>solid</boxfill><point x=\"0\" y=\"-1\" z=\"0\"/><size x=\"0.1\" y=\"2\" z=\"0.1\"/></drawbox>"
+      "<matrixreset/>"), "dsph.xml"));
+  const Counts v = counts_of(voided.particles());
+  EXPECT_EQ(v.bound, 61 - 3);  // floor nodes x = 0.2, 0.25, 0.3 at z = 0
+  EXPECT_EQ(v.fluid, 100 - 6);  // fluid nodes x = 0.2, 0.25, 0.3 at z = 0.05, 0.1
+}
+
+TEST(DualSphysics, AutoConstantsAndSwitchedOffElements) {
+  // hswl auto: fluid particles at z = 0.05 ... 0.5, plus one dp
+  Simulation a(load_case_from_string(dsph_case("<hswl value=\"0\" auto=\"true\"/><_hdp value=\"3\"/>"), "dsph.xml"));
+  EXPECT_NEAR(a.setup().constants.hswl, 0.5, 1e-12);
+  EXPECT_NEAR(a.setup().constants.c0, 10 * std::sqrt(9.81 * 0.5), 1e-9);
+  EXPECT_NEAR(a.setup().constants.h, std::sqrt(2.0) * 0.05, 1e-12);  // the switched-off <_hdp> is not read
+  Simulation b(load_case_from_string(dsph_case("<hswl value=\"0.8\" auto=\"false\"/><hdp value=\"1.5\"/>"), "dsph.xml"));
+  EXPECT_NEAR(b.setup().constants.hswl, 0.8, 1e-12);
+  EXPECT_NEAR(b.setup().constants.h, 1.5 * 0.05, 1e-12);  // hdp decides h when given
+  Simulation c(load_case_from_string(dsph_case("<speedsystem value=\"3\" auto=\"false\"/>"), "dsph.xml"));
+  EXPECT_NEAR(c.setup().constants.c0, 30, 1e-9);  // coefsound x speedsystem
+  Simulation d(load_case_from_string(dsph_case("<speedsystem value=\"3\" auto=\"false\"/>"
+                                                "<speedsound value=\"44\" auto=\"false\"/>"), "dsph.xml"));
+  EXPECT_NEAR(d.setup().constants.c0, 44, 1e-9);
+}
+
+TEST(DualSphysics, DomainBoundForms) {
+  double v = 0;
+  ASSERT_TRUE(domain_bound("default", 0, 4, false, v));
+  EXPECT_EQ(v, 0);
+  ASSERT_TRUE(domain_bound("default", 0, 4, true, v));
+  EXPECT_EQ(v, 4);
+  ASSERT_TRUE(domain_bound("default + 50%", 0, 4, true, v));
+  EXPECT_DOUBLE_EQ(v, 6);
+  ASSERT_TRUE(domain_bound("default - 10%", 1, 5, false, v));
+  EXPECT_DOUBLE_EQ(v, 0.6);
+  ASSERT_TRUE(domain_bound("default-1", 1, 5, false, v));
+  EXPECT_DOUBLE_EQ(v, 0);
+  ASSERT_TRUE(domain_bound("2.5", 1, 5, true, v));
+  EXPECT_DOUBLE_EQ(v, 2.5);
+  for (const char* bad : {"defualt", "default * 2", "default + x%", "default +", ""})
+    EXPECT_FALSE(domain_bound(bad, 0, 1, true, v)) << bad;
+  // in a case: posmax z = default + 50% of the drawn height (boundary to z = 1), half a dp beyond for the edges
+  const CaseSpec s = load_case_from_string(
+      dsph_case("", "", "", "<simulationdomain><posmin x=\"default - 0.5\" y=\"default\" z=\"default\"/>"
+                            "<posmax x=\"default\" y=\"default\" z=\"default + 50%\"/></simulationdomain>"), "dsph.xml");
+  EXPECT_NEAR(s.geometry.domain.min.x, -0.5 - 0.025, 1e-12);
+  EXPECT_NEAR(s.geometry.domain.max.z, 1.5 + 0.025, 1e-12);
+  EXPECT_NEAR(s.geometry.domain.max.x, 1 + 0.025, 1e-12);
+  EXPECT_NE(error_of(dsph_case("", "", "", "<simulationdomain><posmax z=\"twice\"/></simulationdomain>")).find(
+                "'twice' is not a domain bound"), std::string::npos);
+}
+
+TEST(DualSphysics, WhatIsNotSupportedIsRefusedWithItsLine) {
+  struct Bad {
+    std::string xml, words;
+  };
+  const std::vector<Bad> bad = {
+      {dsph_case("", "<drawcylinder radius=\"0.1\"><point x=\"0\" y=\"0\" z=\"0\"/></drawcylinder>"),
+       "<drawcylinder>: not supported in DualSPHysics cases yet"},
+      {dsph_case("", "<drawfilestl file=\"a.stl\"/>"), "convert the geometry to boxes or use Shoal's format"},
+      {dsph_case("", "<rotate ang=\"30\" x=\"0\" y=\"1\" z=\"0\"/>"), "<rotate>: not supported"},
+      {dsph_case("", "<fillbox x=\"0.1\" y=\"0\" z=\"0.1\"><modefill>void</modefill></fillbox>"), "<fillbox>"},
+      {dsph_case("", "<setdrawmode mode=\"face\"/>"), "draw mode 'face'"},
+      {dsph_case("", "<setmkbound mk=\"300\"/>"), "mk 300 is out of range [0, 239]"},
+      {dsph_case("", "<drawbox><boxfill>middle</boxfill><point x=\"0\" y=\"0\" z=\"0\"/><size x=\"1\" y=\"1\" z=\"1\"/></drawbox>"),
+       "'middle' is not a face"},
+      {dsph_case("", "<drawbox><boxfill>solid</boxfill><point x=\"0\" y=\"0\" z=\"0\"/></drawbox>"),
+       "missing <size> or <endpoint>"},
+      {dsph_case("<lattice bound=\"2\" fluid=\"1\"/>"), "bound lattice 2"},
+      {dsph_case("<rhopgradient value=\"3\"/>"), "rhopgradient 3"},
+      {dsph_case("<massfluid value=\"1\" auto=\"false\"/>"), "<massfluid> with auto=\"false\""},
+      {dsph_case("<speedofsound value=\"1\"/>"), "unknown element inside <constantsdef>"},
+      {dsph_case("", "", "<parameter key=\"Boundary\" value=\"2\"/>"), "parameter 'Boundary' = 2: only DBC walls"},
+      {dsph_case("", "", "<parameter key=\"XPeriodicIncZ\" value=\"0.1\"/>"), "periodic conditions"},
+      {dsph_case("", "", "<parameter key=\"ViscoTreatmen\" value=\"1\"/>"), "did you mean 'ViscoTreatment'"},
+      {dsph_case("", "", "<parameter key=\"Visco\" value=\"abc\"/>"), "'abc' is not a number"},
+  };
+  for (const auto& b : bad) {
+    const std::string e = error_of(b.xml);
+    EXPECT_NE(e.find(b.words), std::string::npos) << "expected '" << b.words << "' in: " << e;
+    EXPECT_EQ(e.rfind("dsph.xml:1: ", 0), 0u) << "no file and line in: " << e;
+  }
+  // elements of a whole block Shoal does not read yet
+  std::string motion = dsph_case();
+  motion.replace(motion.find("</casedef>"), 0, "<motion><objreal ref=\"0\"/></motion>");
+  EXPECT_NE(error_of(motion).find("<casedef><motion>"), std::string::npos) << error_of(motion);
+  std::string paddles = dsph_case();
+  paddles.replace(paddles.find("<parameters>"), 0, "<special><wavepaddles/></special>");
+  EXPECT_NE(error_of(paddles).find("<special><wavepaddles>"), std::string::npos) << error_of(paddles);
+  // a key left out because it is at the default that changes nothing is listed, not silent
+  const CaseSpec s = load_case_from_string(dsph_case("", "", "<parameter key=\"Boundary\" value=\"1\"/>"), "dsph.xml");
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_NE(s.notes[0].find("'Boundary'"), std::string::npos) << s.notes[0];
+}
+
+}  // namespace
+}  // namespace shoal
