@@ -109,6 +109,14 @@ SimulationSetup make_setup(const CaseSpec& spec) {
                          "): standard shifting without free-surface detection pushes surface particles outwards "
                          "(still water rises 18-24 mm in 2 s with ShiftForm=skillen and blows up with lind; "
                          "docs/validation.md); leave ShiftTFS unset for 1.5 in 2D, 2.75 in 3D");
+  // Lind's magnitude was made for incompressible SPH, whose step follows the flow speed; a WCSPH step follows the
+  // sound speed and is 10-100 times shorter, and A h^2 grad C applies every step. On a free surface, even with
+  // the threshold: PistonWaves (dp 0.03, 16 s) lost 2,602-7,210 of its 11,352 fluid particles (docs/validation.md).
+  if (standard && surface && f.shift_lind)
+    s.warnings.push_back(std::string("warning: ShiftForm=lind (") + p.value("ShiftForm").origin +
+                         "): Lind's shift A h^2 grad C does not shrink with the time step; with a free surface it "
+                         "tears the water apart (PistonWaves at dp 0.03 loses 2,602-7,210 of 11,352 fluid particles "
+                         "in 16 s even with ShiftTFS 1.5; docs/validation.md); use ShiftForm=skillen (A h |u| dt)");
   if (f.shift_tfs >= spec.dim) fail("ShiftTFS", "must be below the dimension (div r of a full support is dim)");
   f.step = StepAlgorithm(p.integer("StepAlgorithm"));
   f.verlet_steps = p.integer("VerletSteps");

@@ -163,6 +163,30 @@ std::string periodic_case(const std::string& domain_attrs, const std::string& fl
          "<geometry><domain min=\"0 0\" max=\"1 1\" " + domain_attrs + "/>" + fluid + extra + "</geometry></case>";
 }
 
+// Issue 39 (docs/validation.md, standard shifting on a free surface): standard shifting without the free-surface
+// threshold, or with Lind's magnitude, runs but warns (the log and `shoal check` print the warnings); the
+// default (skillen, ShiftTFS unset = 1.5 in 2D) does not warn, nor does Lind in a domain with no surface.
+TEST(Loader, StandardShiftingOnASurfaceWarnsWhereItIsUnsafe) {
+  const std::string still = std::string(SHOAL_SOURCE_DIR) + "/cases/StillWater2D.xml";
+  auto warnings = [&](std::vector<std::pair<std::string, std::string>> set) {
+    set.push_back({"dp", "0.05"});
+    return Simulation(load_case(still, set)).setup().warnings;
+  };
+  EXPECT_TRUE(warnings({{"Shifting", "full"}}).empty());
+  const auto no_tfs = warnings({{"Shifting", "nobound"}, {"ShiftTFS", "0"}});
+  ASSERT_EQ(no_tfs.size(), 1u);
+  EXPECT_NE(no_tfs[0].find("ShiftTFS=0"), std::string::npos) << no_tfs[0];
+  EXPECT_NE(no_tfs[0].find("leave ShiftTFS unset"), std::string::npos) << no_tfs[0];
+  const auto lind = warnings({{"Shifting", "full"}, {"ShiftForm", "lind"}});
+  ASSERT_EQ(lind.size(), 1u);
+  EXPECT_NE(lind[0].find("ShiftForm=lind"), std::string::npos) << lind[0];
+  EXPECT_NE(lind[0].find("use ShiftForm=skillen"), std::string::npos) << lind[0];
+  EXPECT_TRUE(Simulation(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/TaylorGreen2D.xml",
+                                   {{"Shifting", "full"}, {"ShiftForm", "lind"}}))
+                  .setup()
+                  .warnings.empty());
+}
+
 TEST(Loader, PeriodicDomainLoads) {
   EXPECT_EQ(error_of(periodic_case("periodic=\"x z\"")), "");
   EXPECT_EQ(error_of(periodic_case("periodic=\"x\"",

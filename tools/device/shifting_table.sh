@@ -1,5 +1,6 @@
 #!/bin/bash
-# On the GPU machine's 16 cores (CPU backend, one thread a run, all at once): the runs of issue 39's table.
+# On the GPU machine: the runs of issue 39's table, all configurations at once, each on one CPU core
+# (BACKEND=cpu, the default) or on the GPU (BACKEND=cuda, SHOAL=build-gpu/shoal built beforehand, ONE_AT_A_TIME=1).
 #   build    build-cpu (no CUDA: quick), the shoal target only
 #   still    StillWater2D to STILL_TIME s (10) for every configuration (a frame a second); DEADLINE s at most (520),
 #            then the runs stop with a checkpoint and the next `still` goes on from them
@@ -23,9 +24,10 @@ batch() {  # KIND CASE TIMEMAX TIMEOUT
     local name=${c%%|*} sets=() dir="runs/issue39/${kind}_${c%%|*}"
     for kv in ${c#*|}; do sets+=(--set "$kv"); done
     local mode=(--force); [[ -f $dir/checkpoint.bin ]] && mode=(--restart)
-    timeout -s TERM "${DEADLINE:-520}" build-cpu/shoal run "$case" -o "$dir" "${sets[@]}" --set TimeMax="$tmax" \
+    timeout -s TERM "${DEADLINE:-520}" "${SHOAL:-build-cpu/shoal}" run --backend "${BACKEND:-cpu}" "$case" -o "$dir" "${sets[@]}" --set TimeMax="$tmax" \
       --set TimeOut="$tout" --threads 1 -q "${mode[@]}" > "$dir.stderr" 2>&1 &
     pids+=($!)
+    [[ ${ONE_AT_A_TIME:-0} == 1 ]] && wait $!  # processes sharing one GPU slice it: ~2.4x slower in all
   done
   wait "${pids[@]}"
   for c in "${configs[@]}"; do
