@@ -65,18 +65,25 @@ test:
 fuzz: build-shoal
 	FUZZ_SECONDS=$(FUZZ_SECONDS) tools/fuzz.sh $(BUILD)/shoal
 
-# The unit tests and three restart tests (CPU backend) built with AddressSanitizer and UndefinedBehaviorSanitizer
-# (gcc) in build-asan; a report fails the test that made it. Not part of make test yet (its build would take the
-# test budget's margin; docs/reliability.md).
+# The unit tests and the short regression tests (CPU backend) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (gcc) in build-asan; a report fails the test that made it. .ci/run runs it after
+# make test (outside make test's 30-minute budget, inside CI's 90 minutes; docs/reliability.md).
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+SANITIZE_REGRESSION := ^(Restart[.].*|KillAnywhere[.].*|TaylorGreen[.].*|DamBreak2D[.].*|StillWater2D[.]HydrostaticPressureAndDecayingVelocity)$$
 sanitize: setup
-	@[ -f build-asan/CMakeCache.txt ] || $(CMAKE) -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHOAL_CUDA=OFF \
-	  -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null
+	@start=$$(date +%s); \
+	[ -f build-asan/CMakeCache.txt ] || $(CMAKE) -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHOAL_CUDA=OFF \
+	  -DSHOAL_MPI=OFF -DSHOAL_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" > /dev/null || exit 1; \
 	$(CMAKE) --build build-asan -j $(JOBS) --target shoal test_unit_physics test_unit_cell_list test_unit_loader \
-	  test_unit_generate test_unit_output test_unit_cli test_unit_waves test_unit_diagnostics test_regression_restart
+	  test_unit_dualsphysics test_unit_generate test_unit_output test_unit_cli test_unit_waves test_unit_diagnostics \
+	  test_unit_slabs test_regression_restart test_regression_kill_anywhere test_regression_taylor_green \
+	  test_regression_dam_break test_regression_still_water || exit 1; \
+	built=$$(date +%s); \
 	cd build-asan && export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 OMP_NUM_THREADS=2 && \
 	  ../$(CTEST) --output-on-failure -j 1 -L unit -E "xdmf_opens_in_vtk|python_tools" && \
-	  ../$(CTEST) --output-on-failure -j 1 -R "^Restart[.](SpsStressComesBack|DivergenceCleaningPsiComesBack|RefusesAnother)"
+	  ../$(CTEST) --output-on-failure -j 1 -R "$(SANITIZE_REGRESSION)"; rc=$$?; \
+	echo "make sanitize: $$(( $$(date +%s) - start )) s in all (build $$((built - start)) s)"; exit $$rc
 
 test-all: build
 	cd $(BUILD) && ../$(CTEST) --output-on-failure
