@@ -78,6 +78,8 @@ set(SHOAL_CORE_SOURCES
   ${CMAKE_SOURCE_DIR}/src/case/loader.cpp
   ${CMAKE_SOURCE_DIR}/src/case/generate.cpp
   ${CMAKE_SOURCE_DIR}/src/case/dualsphysics_reader.cpp
+  ${CMAKE_SOURCE_DIR}/src/case/dualsphysics_special.cpp
+  ${CMAKE_SOURCE_DIR}/src/case/case_writer.cpp
   ${CMAKE_SOURCE_DIR}/src/case/lattice_drawing.cpp
   ${CMAKE_SOURCE_DIR}/src/neighbours/cell_list.cpp
   ${CMAKE_SOURCE_DIR}/src/solver/setup.cpp

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "case/case_writer.hpp"
 #include "case/loader.hpp"
 #include "case/parameters.hpp"
 #include "output/atomic_file.hpp"
@@ -207,6 +208,19 @@ int run(const CommandLine& cl, const volatile std::sig_atomic_t* stop, Comm& com
   return s.exit_code;
 }
 
+// shoal convert CASE_Def.xml -o case.xml: a DualSPHysics case written in Shoal's format (case/case_writer.hpp).
+int convert(const CommandLine& cl) {
+  if (cl.out_dir.empty()) usage_error("'shoal convert' needs -o FILE.xml, the Shoal case to write");
+  if (std::filesystem::exists(cl.out_dir) && !cl.force)
+    throw CaseError(cl.out_dir, 0, "", "the file exists already", "give another name or --force to replace it");
+  const CaseSpec spec = load_case(cl.case_file, cl.overrides);
+  const std::string xml = write_shoal_case(spec);
+  load_case_from_string(xml, cl.out_dir);  // what was written reads back (a writer defect fails here, not later)
+  write_file_atomic(cl.out_dir, xml);
+  if (!cl.quiet) std::cout << "wrote " << cl.out_dir << " (Shoal's format) from " << cl.case_file << "\n";
+  return 0;
+}
+
 }  // namespace
 
 std::string usage() {
@@ -214,6 +228,7 @@ std::string usage() {
          "                 [--restart]   (go on from DIR/checkpoint.bin; --set TimeMax=T runs it further)\n"
          "                 [--force]     (replace an earlier run in DIR: its frames, gauges and checkpoint go first)\n"
          "       shoal check CASE.xml [--set key=value]...\n"
+         "       shoal convert CASE_Def.xml -o CASE.xml [--set key=value]... [--force]   (a DualSPHysics case in Shoal's format)\n"
          "       shoal params [--markdown]\n"
          "       shoal version   (or --version)\n"
          "exit codes: 0 finished, 1 the physics failed, 2 bad input or usage, 3 interrupted\n";
@@ -237,8 +252,10 @@ int run_command_line(const std::vector<std::string>& args, const volatile std::s
     std::cout << params_table(cl.markdown);
     return 0;
   }
-  if (cl.command != "run" && cl.command != "check") usage_error("unknown command '" + cl.command + "'");
+  if (cl.command != "run" && cl.command != "check" && cl.command != "convert")
+    usage_error("unknown command '" + cl.command + "'");
   if (cl.case_file.empty()) usage_error("'shoal " + cl.command + "' needs a case file");
+  if (cl.command == "convert") return convert(cl);
   return cl.command == "run" ? run(cl, stop, ranks) : check(cl);
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "case/parameters.hpp"
@@ -29,9 +30,33 @@ struct TankSpec {
   bool closed_top = false;
 };
 
+// One piece of a chained motion (a DualSPHysics <motion>): over [t0, t1) the displacement is
+//   start + velocity (t - t0) + amplitude * (sin(2 pi frequency (t - t0) + phase) - sin(phase)),
+// per axis (the sine part is zero at t0, so the chain is continuous).
+struct MotionSegment {
+  double t0 = 0, t1 = 0;
+  Vec3d start, velocity, amplitude, frequency, phase;
+};
+
+// A chain of movements as a DualSPHysics <motion> writes it: from movement `first` at `start`, each for its
+// duration (infinite: the rest of the run), then its `next` (-1: the motion ends and the wall rests), cut at
+// `finish`. Expanded into MotionSpec::segments up to TimeMax (case/motion.hpp, expand_chain).
+struct ChainMovement {
+  enum class Kind { Rest, Rect, Sine };  // at rest (DualSPHysics' wait, mvnull), mvrect, mvrectsinu
+  Kind kind = Kind::Rest;
+  int id = 0, next = -1, line = 0;       // line: where it was written
+  double duration = 0;                   // <= 0: the rest of the run
+  Vec3d velocity, amplitude, frequency, phase;  // Rect: velocity; Sine: per axis, phase in radians
+};
+struct MotionChain {
+  std::vector<ChainMovement> movements;
+  int first = 0;
+  double start = 0, finish = 0;  // finish <= 0: none
+};
+
 // A prescribed rigid motion of a block of boundary particles (displacement from the initial position).
 struct MotionSpec {
-  enum class Kind { Piston, Sinusoidal, TimeSeries };
+  enum class Kind { Piston, Sinusoidal, TimeSeries, Segments };
   std::string name;
   SourceRef src;
   Kind kind = Kind::Piston;
@@ -41,6 +66,9 @@ struct MotionSpec {
   double frequency = 0, phase = 0, start = 0;
   std::vector<double> times;         // TimeSeries: displacements at times, linear in between
   std::vector<Vec3d> displacements;
+  MotionChain chain;                    // Segments: the chain as written
+  std::vector<MotionSegment> segments;  // and expanded: in time order, each starting where the last ends; at rest
+                                        // before the first and after the last
 };
 
 struct SolidSpec {  // a box filled with boundary particles, fixed or moved by motions[motion]
@@ -84,8 +112,10 @@ struct DrawOp {
 
 struct LatticeDrawing {
   double dp = 0;
+  SourceRef src;             // where the drawing was defined
   Vec3d pointmin, pointmax;  // the lattice's corners; pointmin.y == pointmax.y in 2D
   std::vector<DrawOp> ops;
+  std::vector<std::pair<int, int>> moving;  // (boundary mk, index in CaseSpec::motions): walls that move
   bool empty() const { return ops.empty(); }
 };
 
@@ -100,12 +130,13 @@ struct GeometrySpec {
 };
 
 struct GaugeSpec {
-  enum class Kind { Elevation, Velocity, Pressure, MaxZ };
+  enum class Kind { Elevation, Velocity, Pressure, MaxZ, Line };
   Kind kind = Kind::Elevation;
   std::string name;
   SourceRef src;
   Vec3d point;                  // Velocity, Pressure: the point; Elevation, MaxZ: x (and y) of the line
-  double zmin = 0, zmax = 0, dz = 0;  // Elevation: the vertical line sampled every dz
+  double zmin = 0, zmax = 0, dz = 0;  // Elevation: the vertical line sampled every dz (Line: every dz too)
+  Vec3d to;                     // Line: the surface along any line from `point` to `to` (DualSPHysics' swl)
   double threshold = 0;         // Elevation: kernel-sum threshold of "water" (0 = 0.4 in 2D, 0.5 in 3D)
   double distlimit = 0;         // MaxZ: horizontal distance from the line
 };

@@ -3,12 +3,15 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "case/dsph_xml.hpp"
+#include "case/dualsphysics_special.hpp"
 #include "case/lattice_drawing.hpp"
 #include "shoal/core/error.hpp"
 
@@ -17,21 +20,7 @@ namespace shoal {
 namespace {
 
 using tinyxml2::XMLElement;
-
-// An element DualSPHysics' files switch off by a leading underscore (`<_hdp .../>`) is not read.
-bool switched_off(const XMLElement* e) { return e->Name()[0] == '_'; }
-
-std::string trim(std::string s) {
-  const auto a = s.find_first_not_of(" \t\r\n"), b = s.find_last_not_of(" \t\r\n");
-  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-bool parse_number(const std::string& text, double& x) {
-  const std::string t = trim(text);
-  char* end = nullptr;
-  x = std::strtod(t.c_str(), &end);
-  return !t.empty() && *end == '\0' && std::isfinite(x);
-}
+using namespace dsph;  // NOLINT: the reader's helpers
 
 // The execution parameters of DualSPHysics that Shoal's table lacks: what leaving each out means. `at` is the
 // only value that can be left out without changing the run (empty: any value).
@@ -69,8 +58,7 @@ const std::map<std::string, ForeignKey>& foreign_keys() {
   return keys;
 }
 
-struct DsphReader {
-  std::string file;
+struct DsphReader : Xml {
   CaseSpec spec;
   // The drawing state of <mainlist>: what a shape draws, and the translation applied to it.
   DrawOp::Kind kind = DrawOp::Kind::Fluid;
@@ -79,54 +67,9 @@ struct DsphReader {
   int bound_count = 240, fluid_count = 10;  // <mkconfig>
   std::vector<std::pair<std::string, std::string>> computed;  // auto rules resolved after the overrides
   const XMLElement* domain_e = nullptr;
+  const XMLElement* motion_e = nullptr;   // <casedef><motion>
+  const XMLElement* special_e = nullptr;  // <execution><special>
 
-  [[noreturn]] void fail(const XMLElement* e, const std::string& msg, const std::string& hint = "") const {
-    throw CaseError(file, e ? e->GetLineNum() : 0, e ? "<" + std::string(e->Name()) + ">" : "", msg, hint);
-  }
-  [[noreturn]] void unsupported(const XMLElement* e, const std::string& what) const {
-    fail(e, "not supported in DualSPHysics cases yet: " + what,
-         "write the case in Shoal's format (docs/xml-reference.md) or leave the element out");
-  }
-  void note(const XMLElement* e, const std::string& msg) {
-    spec.notes.push_back("note: " + file + ":" + std::to_string(e->GetLineNum()) + ": <" + e->Name() + ">: " + msg);
-  }
-  void check_attributes(const XMLElement* e, std::vector<std::string> allowed) const {
-    allowed.insert(allowed.end(), {"comment", "units_comment"});
-    for (auto* a = e->FirstAttribute(); a; a = a->Next())
-      if (std::find(allowed.begin(), allowed.end(), a->Name()) == allowed.end())
-        fail(e, "unknown attribute '" + std::string(a->Name()) + "'", "known here: " + join(allowed));
-  }
-  static std::string join(const std::vector<std::string>& v) {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-  }
-  std::string text_of(const XMLElement* e, const char* attr) const {
-    const char* v = e->Attribute(attr);
-    if (!v) fail(e, std::string("missing attribute '") + attr + "'");
-    return v;
-  }
-  double number(const XMLElement* e, const char* attr) const {
-    double x = 0;
-    if (!parse_number(text_of(e, attr), x))
-      fail(e, std::string("attribute '") + attr + "': '" + e->Attribute(attr) + "' is not a number");
-    if (std::abs(x) > 1e6) fail(e, std::string("attribute '") + attr + "' is beyond +-1e6", "write metres");
-    return x;
-  }
-  Vec3d xyz(const XMLElement* e) const { return Vec3d(number(e, "x"), number(e, "y"), number(e, "z")); }
-  const XMLElement* child(const XMLElement* e, const char* name) const {
-    const XMLElement* c = e->FirstChildElement(name);
-    if (!c) fail(e, std::string("missing <") + name + ">");
-    return c;
-  }
-  bool flag(const XMLElement* e, const char* attr) const {
-    const char* v = e->Attribute(attr);
-    if (!v) return false;
-    const std::string t = v;
-    if (t == "true" || t == "1") return true;
-    if (t == "false" || t == "0") return false;
-    fail(e, std::string("attribute '") + attr + "': '" + t + "' must be true or false");
-  }
   void set(const std::string& key, const std::string& value, const XMLElement* e) {
     spec.params.set(key, value, file, e->GetLineNum());
   }
@@ -141,10 +84,11 @@ struct DsphReader {
       if (n == "gravity") {
         check_attributes(c, {"x", "y", "z"});
         const Vec3d g = xyz(c);
-        std::ostringstream os;
-        os.precision(17);
-        os << g.x << ' ' << g.y << ' ' << g.z;
-        set("gravity", os.str(), c);
+        const auto text = [](double v) {  // the shortest text that reads back as v
+          char buf[64];
+          return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+        };
+        set("gravity", text(g.x) + " " + text(g.y) + " " + text(g.z), c);
       } else if (n == "lattice") {
         check_attributes(c, {"bound", "fluid"});
         for (const char* a : {"bound", "fluid"})
@@ -178,22 +122,11 @@ struct DsphReader {
 
   unsigned box_faces(const XMLElement* e) const {
     const XMLElement* f = child(e, "boxfill");
-    const std::string text = f->GetText() ? f->GetText() : "";
     unsigned faces = 0;
-    std::istringstream in(text);
-    std::string word;
-    while (std::getline(in, word, '|')) {
-      word = trim(word);
-      if (word == "solid" || word == "all") faces |= kFaceSolid;
-      else if (word == "left") faces |= kFaceLeft;
-      else if (word == "right") faces |= kFaceRight;
-      else if (word == "front") faces |= kFaceFront;
-      else if (word == "back") faces |= kFaceBack;
-      else if (word == "bottom") faces |= kFaceBottom;
-      else if (word == "top") faces |= kFaceTop;
-      else fail(f, "'" + word + "' is not a face", "solid, all, left, right, front, back, bottom, top, joined by |");
-    }
-    if (!faces) fail(f, "no face given", "e.g. <boxfill>bottom | left | right</boxfill>");
+    std::string bad;
+    if (!parse_faces(f->GetText() ? f->GetText() : "", faces, bad))
+      fail(f, bad.empty() ? "no face given" : "'" + bad + "' is not a face",
+           "solid, all, left, right, front, back, bottom, top, joined by |, e.g. <boxfill>bottom | left | right</boxfill>");
     return faces;
   }
 
@@ -324,16 +257,6 @@ struct DsphReader {
     }
   }
 
-  void special(const XMLElement* e) {
-    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      if (switched_off(c)) continue;
-      const std::string n = c->Name();
-      if (n == "gauges") note(c, "the gauges are not read from DualSPHysics cases yet (they do not change the flow); "
-                                 "write them in Shoal's <gauges> to measure");
-      else unsupported(c, "<special><" + n + "> (wave paddles, damping and the rest come next)");
-    }
-  }
-
   void read(const XMLElement* root) {
     check_attributes(root, {"name"});
     const XMLElement* casedef = child(root, "casedef");
@@ -346,8 +269,10 @@ struct DsphReader {
         if (c->Attribute("fluidcount")) fluid_count = int(number(c, "fluidcount"));
         for (auto* o = c->FirstChildElement(); o; o = o->NextSiblingElement())
           if (!switched_off(o)) unsupported(o, "<mkconfig> entries");
+      } else if (n == "motion") {
+        motion_e = c;
       } else if (n != "constantsdef" && n != "geometry") {
-        unsupported(c, "<casedef><" + n + "> (motions, floatings, initials, normals come next)");
+        unsupported(c, "<casedef><" + n + "> (floatings, initials and normals are not read yet)");
       }
     }
     constants(child(casedef, "constantsdef"));
@@ -357,7 +282,7 @@ struct DsphReader {
       if (switched_off(c)) continue;
       const std::string n = c->Name();
       if (n == "parameters") parameters(c);
-      else if (n == "special") special(c);
+      else if (n == "special") special_e = c;
       else unsupported(c, "<execution><" + n + ">");
     }
     for (auto* c = root->FirstChildElement(); c; c = c->NextSiblingElement())
@@ -425,6 +350,35 @@ struct DsphReader {
     dom.max = dom.max + Vec3d(margin, spec.dim == 3 ? margin : 0.0, margin);
     if (spec.dim == 2) { dom.min.y = 0; dom.max.y = 0; }
   }
+
+  // After resolve (dp, TimeMax and TimeOut final): motions by mk, wave paddles, damping and gauges; each moving
+  // mk must be drawn as boundary.
+  void read_motion_and_special() {
+    std::map<int, MotionSpec> motions;
+    if (motion_e) motions = read_motions(*this, motion_e, spec.params.number("TimeMax"));
+    if (special_e) {
+      SpecialContext c;
+      c.dp = spec.geometry.drawing.dp;
+      c.rho0 = spec.params.number("rho0");
+      c.dim = spec.dim;
+      c.time_out = spec.params.number("TimeOut");
+      c.gravity = norm(spec.params.vec("gravity"));
+      read_special(*this, special_e, c, motions, spec);
+    }
+    LatticeDrawing& d = spec.geometry.drawing;
+    for (auto& [mk, m] : motions) {
+      const bool drawn = std::any_of(d.ops.begin(), d.ops.end(), [mk = mk](const DrawOp& op) {
+        return op.kind == DrawOp::Kind::Bound && op.mk == mk;
+      });
+      if (!drawn)
+        throw CaseError(file, m.src.line, "", "mk " + std::to_string(mk) + " moves, but no boundary is drawn with it",
+                        "draw it after <setmkbound mk=\"" + std::to_string(mk) + "\"/> or correct the mk");
+      d.moving.push_back({mk, int(spec.motions.size())});
+      spec.motions.push_back(m);
+    }
+    if (spec.motions.size() > 254)
+      throw CaseError(file, 0, "<motion>", "more than 254 moving mks", "give walls that move together one mk");
+  }
 };
 
 }  // namespace
@@ -458,6 +412,7 @@ CaseSpec read_dualsphysics_case(const tinyxml2::XMLDocument& doc, const std::str
                                 const std::vector<std::pair<std::string, std::string>>& overrides) {
   DsphReader r;
   r.file = file;
+  r.notes = &r.spec.notes;
   r.spec.file = file;
   std::string stem = std::filesystem::path(file).stem().string();
   if (stem.size() > 4 && stem.compare(stem.size() - 4, 4, "_Def") == 0) stem.resize(stem.size() - 4);
@@ -466,6 +421,7 @@ CaseSpec read_dualsphysics_case(const tinyxml2::XMLDocument& doc, const std::str
   for (const auto& [key, value] : overrides) r.spec.params.set(key, value, "--set " + key, 0);
   r.spec.params.fill_defaults(file);
   r.resolve(overrides);
+  r.read_motion_and_special();
   return r.spec;
 }
 

@@ -117,7 +117,8 @@ double start_density(const Constants& c, double z, double surface) {
 
 // A DualSPHysics drawing (case/lattice_drawing.hpp): boundary nodes first, then fluid, each in node order.
 // Hydrostatic start: a fluid particle below the top of its water column (+ dp/2, as Shoal's boxes); a wall
-// particle below the highest column within one kernel support across, so walls beside water push back on it.
+// particle below the top of its own column, or of a column beside it (within one kernel support of that water,
+// and not below the water's bottom), so walls beside water push back on it: the rule of Shoal's own walls.
 Particles particles_of_drawing(const CaseSpec& spec, const Constants& c) {
   const LatticeDrawing& d = spec.geometry.drawing;
   const LatticeNodes nodes = rasterize(d);
@@ -126,12 +127,22 @@ Particles particles_of_drawing(const CaseSpec& spec, const Constants& c) {
     const std::int32_t o = nodes.at(i, j, k);
     return o >= 0 && d.ops[std::size_t(o)].kind == kind;
   };
-  std::vector<double> top(std::size_t(nx * ny), -1e300);  // each column's water surface
+  std::vector<double> top(std::size_t(nx * ny), -1e300);    // each column's water surface
+  std::vector<double> bottom(std::size_t(nx * ny), 1e300);  // and the bottom of its water
   for (long k = 0; k < nz; ++k)
     for (long j = 0; j < ny; ++j)
       for (long i = 0; i < nx; ++i)
-        if (is(i, j, k, DrawOp::Kind::Fluid)) top[std::size_t(i + nx * j)] = nodes.node(i, j, k, d).z + 0.5 * d.dp;
+        if (is(i, j, k, DrawOp::Kind::Fluid)) {
+          const double z = nodes.node(i, j, k, d).z;
+          top[std::size_t(i + nx * j)] = z + 0.5 * d.dp;
+          bottom[std::size_t(i + nx * j)] = std::min(bottom[std::size_t(i + nx * j)], z - 0.5 * d.dp);
+        }
   const long reach = long(std::ceil(c.support() / d.dp));
+  const double beside = c.support() + 0.5 * d.dp;  // from a wall node to the water's face
+  const auto motion_of = [&](int mk) {  // the motion that moves boundary mk, or -1
+    for (const auto& [m, index] : d.moving) if (m == mk) return index;
+    return -1;
+  };
   Particles parts;
   for (long k = 0; k < nz; ++k)
     for (long j = 0; j < ny; ++j)
@@ -139,10 +150,17 @@ Particles particles_of_drawing(const CaseSpec& spec, const Constants& c) {
         if (!is(i, j, k, DrawOp::Kind::Bound)) continue;
         double surface = -1e300;
         for (long jj = std::max(0L, j - reach); jj <= std::min(ny - 1, j + reach); ++jj)
-          for (long ii = std::max(0L, i - reach); ii <= std::min(nx - 1, i + reach); ++ii)
-            surface = std::max(surface, top[std::size_t(ii + nx * jj)]);
+          for (long ii = std::max(0L, i - reach); ii <= std::min(nx - 1, i + reach); ++ii) {
+            const std::size_t col = std::size_t(ii + nx * jj);
+            const bool own = ii == i && jj == j;
+            const bool near = double(std::abs(ii - i)) * d.dp < beside && double(std::abs(jj - j)) * d.dp < beside &&
+                              nodes.node(i, j, k, d).z >= bottom[col];
+            if (own || near) surface = std::max(surface, top[col]);
+          }
         const Vec3d p = nodes.node(i, j, k, d);
-        parts.push(p, Vec3f(), real(start_density(c, p.z, surface)), kFixedBound, std::uint32_t(parts.size()));
+        const int motion = motion_of(d.ops[std::size_t(nodes.at(i, j, k))].mk);
+        parts.push(p, Vec3f(), real(start_density(c, p.z, surface)), motion >= 0 ? kMovingBound : kFixedBound,
+                   std::uint32_t(parts.size()), std::uint8_t(motion + 1));
       }
   for (long k = 0; k < nz; ++k)
     for (long j = 0; j < ny; ++j)

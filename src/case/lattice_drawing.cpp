@@ -96,4 +96,39 @@ DrawnExtent drawn_extent(const LatticeDrawing& d, const LatticeNodes& nodes) {
   return e;
 }
 
+bool parse_faces(const std::string& text, unsigned& faces, std::string& bad) {
+  faces = 0;
+  std::string word;
+  const auto take = [&]() {
+    const auto a = word.find_first_not_of(" \t\r\n"), b = word.find_last_not_of(" \t\r\n");
+    const std::string w = a == std::string::npos ? "" : word.substr(a, b - a + 1);
+    word.clear();
+    if (w == "solid" || w == "all") faces |= kFaceSolid;
+    else if (w == "left") faces |= kFaceLeft;
+    else if (w == "right") faces |= kFaceRight;
+    else if (w == "front") faces |= kFaceFront;
+    else if (w == "back") faces |= kFaceBack;
+    else if (w == "bottom") faces |= kFaceBottom;
+    else if (w == "top") faces |= kFaceTop;
+    else { bad = w; return false; }
+    return true;
+  };
+  for (char ch : text) {
+    if (ch != '|') { word += ch; continue; }
+    if (!take()) return false;
+  }
+  if (!take()) return false;
+  return faces != 0;
+}
+
+std::string faces_text(unsigned faces) {
+  if (faces & kFaceSolid) return "solid";
+  std::string s;
+  const std::pair<unsigned, const char*> names[] = {{kFaceLeft, "left"},     {kFaceRight, "right"}, {kFaceFront, "front"},
+                                                    {kFaceBack, "back"},     {kFaceBottom, "bottom"}, {kFaceTop, "top"}};
+  for (const auto& [bit, name] : names)
+    if (faces & bit) s += (s.empty() ? "" : " | ") + std::string(name);
+  return s;
+}
+
 }  // namespace shoal

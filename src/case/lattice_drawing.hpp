@@ -7,6 +7,7 @@
 // those counts, GenCase's source being closed.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "case/case_spec.hpp"
@@ -36,5 +37,10 @@ struct DrawnExtent {
   long fluid = 0, bound = 0;
 };
 DrawnExtent drawn_extent(const LatticeDrawing& d, const LatticeNodes& nodes);
+
+// "bottom | left | right", "solid", "all": the faces of a box (BoxFaces); false on a word that is not a face
+// (`bad` names it) or on no face at all. faces_text writes a mask back in that form.
+bool parse_faces(const std::string& text, unsigned& faces, std::string& bad);
+std::string faces_text(unsigned faces);
 
 }  // namespace shoal

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "case/dualsphysics_reader.hpp"
+#include "case/lattice_drawing.hpp"
+#include "case/motion.hpp"
 #include "shoal/core/error.hpp"
 
 namespace shoal {
@@ -60,8 +62,8 @@ struct Reader {
     return v;
   }
 
-  // "x y z", or "x z" in 2D.
-  Vec3d point(const XMLElement* e, const char* attr) const {
+  // "x y z", or "x z" in 2D (any_y: a 2D drawing's boxes may reach across y, as DualSPHysics' do).
+  Vec3d point(const XMLElement* e, const char* attr, bool any_y = false) const {
     const std::string text = required(e, attr);
     std::istringstream is(text);
     std::vector<double> c;
@@ -80,7 +82,7 @@ struct Reader {
     if (c.size() != 3)
       fail(e, std::string("attribute '") + attr + "': expected 3 numbers 'x y z'" + (dim == 2 ? " or 2 'x z'" : ""),
            "got '" + text + "'");
-    if (dim == 2 && c[1] != 0) fail(e, std::string("attribute '") + attr + "': y must be 0 in a 2D case");
+    if (dim == 2 && c[1] != 0 && !any_y) fail(e, std::string("attribute '") + attr + "': y must be 0 in a 2D case");
     return Vec3d(c[0], c[1], c[2]);
   }
 
@@ -136,7 +138,7 @@ struct Reader {
 
   void read_motions(const XMLElement* e) {
     check_attributes(e, {});
-    check_children(e, {"piston", "sinusoidal", "timeseries"});
+    check_children(e, {"piston", "sinusoidal", "timeseries", "chain"});
     std::vector<std::string> names;
     for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       MotionSpec m;
@@ -171,6 +173,8 @@ struct Reader {
         m.frequency = number(c, "frequency", 0, 0, 1e4, true);
         m.phase = number(c, "phase", 0, -100, 100) * kPi;
         m.start = number(c, "start", 0, 0, 1e7);
+      } else if (kind == "chain") {
+        read_chain(c, m);
       } else {
         check_attributes(c, {"name", "file", "comment"});
         m.kind = MotionSpec::Kind::TimeSeries;
@@ -178,6 +182,45 @@ struct Reader {
       }
       motions.push_back(m);
     }
+  }
+
+  // A chain of movements (a DualSPHysics <motion>, as `shoal convert` writes it): <chain name first start
+  // finish> of <rest|rect|sine id duration next> (rect: velocity; sine: amplitude, frequency, phase in radians),
+  // expanded up to TimeMax (read_motions comes after the parameters).
+  double time_max = 0;
+  void read_chain(const XMLElement* c, MotionSpec& m) const {
+    check_attributes(c, {"name", "first", "start", "finish", "comment"});
+    check_children(c, {"rest", "rect", "sine"});
+    m.kind = MotionSpec::Kind::Segments;
+    m.chain.first = integer(c, "first", 0, -1000000000, 1000000000);
+    if (!c->Attribute("first")) fail(c, "missing attribute 'first'", "the id of the movement the chain starts with");
+    m.chain.start = number(c, "start", 0, 0, 1e7);
+    m.chain.finish = number(c, "finish", 0, 0, 1e7);
+    if (m.chain.finish > 0 && m.chain.finish <= m.chain.start) fail(c, "attribute 'finish' must be after 'start'");
+    for (auto* v = c->FirstChildElement(); v; v = v->NextSiblingElement()) {
+      const std::string k = v->Name();
+      ChainMovement mv;
+      mv.line = v->GetLineNum();
+      std::vector<std::string> attrs = {"id", "duration", "next", "comment"};
+      if (k == "rect") attrs.push_back("velocity");
+      if (k == "sine") attrs.insert(attrs.end(), {"amplitude", "frequency", "phase"});
+      check_attributes(v, attrs);
+      mv.kind = k == "rect" ? ChainMovement::Kind::Rect : k == "sine" ? ChainMovement::Kind::Sine : ChainMovement::Kind::Rest;
+      mv.id = integer(v, "id", 0, -1000000000, 1000000000);
+      if (!v->Attribute("id")) fail(v, "missing attribute 'id'");
+      mv.duration = number(v, "duration", 0, 0, 1e7);
+      mv.next = integer(v, "next", -1, -1, 1000000000);
+      if (k == "rect") mv.velocity = point(v, "velocity");
+      if (k == "sine") {
+        mv.amplitude = point(v, "amplitude");
+        mv.frequency = point(v, "frequency");
+        if (v->Attribute("phase")) mv.phase = point(v, "phase");
+      }
+      for (const auto& o : m.chain.movements)
+        if (o.id == mv.id) fail(v, "a second movement with id " + std::to_string(mv.id), "ids are unique in a chain");
+      m.chain.movements.push_back(mv);
+    }
+    m.segments = expand_chain(m.chain, time_max, file, c->GetLineNum());
   }
 
   // CSV: a header row, then time_s, x_m, y_m, z_m (displacement from the initial position).
@@ -227,7 +270,7 @@ struct Reader {
 
   void read_gauges(const XMLElement* e, GaugeSet& set) const {
     check_attributes(e, {"interval", "comment"});
-    check_children(e, {"elevation", "velocity", "pressure", "maxz"});
+    check_children(e, {"elevation", "velocity", "pressure", "maxz", "line"});
     set.interval = number(e, "interval", 0, 0, 1e6, true);
     std::vector<std::string> names;
     for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -243,6 +286,14 @@ struct Reader {
         g.zmin = number(c, "zmin", 0, -1e7, 1e7, true);
         g.zmax = number(c, "zmax", 0, -1e7, 1e7, true);
         if (g.zmax <= g.zmin) fail(c, "zmax must be above zmin");
+        g.dz = number(c, "dz", 0, 0, 1e3);
+        g.threshold = number(c, "threshold", 0, 0, 1);
+      } else if (kind == "line") {
+        check_attributes(c, {"name", "from", "to", "dz", "threshold", "comment"});
+        g.kind = GaugeSpec::Kind::Line;
+        g.point = point(c, "from");
+        g.to = point(c, "to");
+        if (norm(g.to - g.point) == 0) fail(c, "'from' and 'to' are the same point");
         g.dz = number(c, "dz", 0, 0, 1e3);
         g.threshold = number(c, "threshold", 0, 0, 1);
       } else if (kind == "velocity" || kind == "pressure") {
@@ -274,7 +325,7 @@ struct Reader {
 
   void geometry(const XMLElement* e, GeometrySpec& g) const {  // after read_motions
     check_attributes(e, {});
-    check_children(e, {"domain", "fluid", "tank", "solid", "slope"});
+    check_children(e, {"domain", "fluid", "tank", "solid", "slope", "drawing"});
     const XMLElement* domain = e->FirstChildElement("domain");
     if (!domain) fail(e, "missing <domain min=\"...\" max=\"...\"/>", "the box particles may not leave");
     if (domain->NextSiblingElement("domain")) fail(domain->NextSiblingElement("domain"), "only one <domain> allowed");
@@ -350,7 +401,61 @@ struct Reader {
         g.tanks.push_back(t);
       }
     }
+    if (const XMLElement* d = e->FirstChildElement("drawing")) {
+      if (!g.fluid.empty() || !g.tanks.empty() || !g.solids.empty() || !g.slopes.empty())
+        fail(d, "a <drawing> draws the whole geometry", "leave out <fluid>, <tank>, <solid> and <slope>, or the drawing");
+      if (d->NextSiblingElement("drawing")) fail(d->NextSiblingElement("drawing"), "only one <drawing> allowed");
+      read_drawing(d, g.drawing);
+      return;
+    }
     if (g.fluid.empty()) fail(e, "no <fluid> box", "a case needs at least one fluid box");
+  }
+
+  // A drawing on a lattice (DualSPHysics' GenCase rule, case/lattice_drawing.hpp), as `shoal convert` writes
+  // a DualSPHysics case: <drawing pointmin pointmax> of <box draw="fluid|bound|void" mk min max faces> in order,
+  // and <moving mk motion> for the boundaries a motion moves.
+  void read_drawing(const XMLElement* e, LatticeDrawing& d) const {
+    check_attributes(e, {"pointmin", "pointmax", "comment"});
+    check_children(e, {"box", "moving"});
+    d.pointmin = point(e, "pointmin", true);
+    d.pointmax = point(e, "pointmax", true);
+    if (dim == 2 && d.pointmin.y != d.pointmax.y) fail(e, "a 2D drawing has pointmin.y == pointmax.y");
+    d.src = {file, e->GetLineNum()};
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (std::string(c->Name()) == "moving") {
+        check_attributes(c, {"mk", "motion", "comment"});
+        const int mk = integer(c, "mk", 0, 0, 65535);
+        const std::string name = required(c, "motion");
+        int index = -1;
+        for (std::size_t i = 0; i < motions.size(); ++i) if (motions[i].name == name) index = int(i);
+        if (index < 0) fail(c, "attribute 'motion': no motion named '" + name + "' in <motions>");
+        for (const auto& [m, i] : d.moving) if (m == mk) fail(c, "mk " + std::to_string(mk) + " moves already");
+        d.moving.push_back({mk, index});
+        continue;
+      }
+      check_attributes(c, {"draw", "mk", "min", "max", "faces", "comment"});
+      DrawOp op;
+      const std::string draw = required(c, "draw");
+      if (draw == "fluid") op.kind = DrawOp::Kind::Fluid;
+      else if (draw == "bound") op.kind = DrawOp::Kind::Bound;
+      else if (draw == "void") op.kind = DrawOp::Kind::Void;
+      else fail(c, "attribute 'draw': '" + draw + "' must be fluid, bound or void");
+      op.mk = integer(c, "mk", 0, 0, 65535);
+      op.min = point(c, "min", true);
+      op.max = point(c, "max", true);
+      if (op.max.x < op.min.x || op.max.y < op.min.y || op.max.z < op.min.z) fail(c, "max must not be below min");
+      std::string bad;
+      if (c->Attribute("faces") && !parse_faces(c->Attribute("faces"), op.faces, bad))
+        fail(c, "attribute 'faces': '" + bad + "' is not a face", "solid, left, right, front, back, bottom, top, joined by |");
+      op.src = {file, c->GetLineNum()};
+      d.ops.push_back(op);
+    }
+    if (d.ops.empty()) fail(e, "draws nothing", "add a <box draw=\"fluid\" .../>");
+    for (const auto& [mk, i] : d.moving) {
+      bool drawn = false;
+      for (const auto& op : d.ops) drawn |= op.kind == DrawOp::Kind::Bound && op.mk == mk;
+      if (!drawn) fail(e, "mk " + std::to_string(mk) + " moves, but no boundary box is drawn with it");
+    }
   }
 };
 
@@ -377,10 +482,12 @@ CaseSpec parse(tinyxml2::XMLDocument& doc, const std::string& file,
   for (const auto& [key, value] : overrides) spec.params.set(key, value, "--set " + key, 0);
   spec.params.fill_defaults(file);
 
+  r.time_max = spec.params.number("TimeMax");
   if (const XMLElement* m = root->FirstChildElement("motions")) r.read_motions(m);
   const XMLElement* geometry = root->FirstChildElement("geometry");
   if (!geometry) r.fail(root, "missing <geometry>");
   r.geometry(geometry, spec.geometry);
+  spec.geometry.drawing.dp = spec.params.number("dp");
   spec.motions = r.motions;
   if (const XMLElement* d = root->FirstChildElement("damping")) r.read_damping(d, spec.damping);
   if (const XMLElement* g = root->FirstChildElement("gauges")) r.read_gauges(g, spec.gauges);

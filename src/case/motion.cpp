@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include "shoal/core/error.hpp"
 
 namespace shoal {
 
@@ -33,8 +36,67 @@ BodyState evaluate_motion(const MotionSpec& m, double t) {
       s.velocity = (m.displacements[i] - m.displacements[i - 1]) * (1.0 / dt);
       break;
     }
+    case MotionSpec::Kind::Segments: {
+      const auto& seg = m.segments;
+      if (seg.empty() || t <= seg.front().t0) break;
+      // the last segment that has begun by t
+      const auto it = std::upper_bound(seg.begin(), seg.end(), t,
+                                       [](double tt, const MotionSegment& g) { return tt < g.t0; });
+      const MotionSegment& g = *(it - 1);
+      const bool after = t >= g.t1;  // past the end of the last segment: at rest where it stopped
+      const double tau = (after ? g.t1 : t) - g.t0;
+      const auto axis = [&](double x0, double v, double a, double f, double ph, double& x, double& u) {
+        const double w = 2 * kPi * f;
+        x = x0 + v * tau + a * (std::sin(w * tau + ph) - std::sin(ph));
+        u = after ? 0.0 : v + a * w * std::cos(w * tau + ph);
+      };
+      axis(g.start.x, g.velocity.x, g.amplitude.x, g.frequency.x, g.phase.x, s.displacement.x, s.velocity.x);
+      axis(g.start.y, g.velocity.y, g.amplitude.y, g.frequency.y, g.phase.y, s.displacement.y, s.velocity.y);
+      axis(g.start.z, g.velocity.z, g.amplitude.z, g.frequency.z, g.phase.z, s.displacement.z, s.velocity.z);
+      break;
+    }
   }
   return s;
+}
+
+std::vector<MotionSegment> expand_chain(const MotionChain& chain, double time_max, const std::string& file,
+                                        int line) {
+  constexpr double kForever = std::numeric_limits<double>::infinity();
+  constexpr std::size_t kMaxSegments = 1000000;
+  const double finish = chain.finish > 0 ? chain.finish : kForever;
+  const double end = std::min(finish, time_max);
+  std::vector<MotionSegment> out;
+  double t = chain.start;
+  int id = chain.first, from = line;
+  Vec3d at;  // the displacement so far
+  while (true) {
+    const ChainMovement* mv = nullptr;
+    for (const auto& m : chain.movements) if (m.id == id) mv = &m;
+    if (!mv) throw CaseError(file, from, "", "no movement with id " + std::to_string(id) + " in this motion", "give its id");
+    MotionSegment g;
+    g.t0 = t;
+    g.t1 = std::min(mv->duration > 0 ? t + mv->duration : kForever, finish);
+    g.start = at;
+    if (mv->kind == ChainMovement::Kind::Rect) g.velocity = mv->velocity;
+    if (mv->kind == ChainMovement::Kind::Sine) {
+      g.amplitude = mv->amplitude;
+      g.frequency = mv->frequency;
+      g.phase = mv->phase;
+    }
+    out.push_back(g);
+    if (out.size() > kMaxSegments)
+      throw CaseError(file, line, "", "the chain of movements makes over 1e6 pieces before TimeMax",
+                      "lengthen the movements that repeat or shorten TimeMax");
+    if (g.t1 >= end || mv->next < 0) break;
+    MotionSpec piece;  // where the wall is at g.t1
+    piece.kind = MotionSpec::Kind::Segments;
+    piece.segments = {g};
+    at = evaluate_motion(piece, g.t1).displacement;
+    t = g.t1;
+    from = mv->line;
+    id = mv->next;
+  }
+  return out;
 }
 
 std::vector<std::string> motion_warnings(const MotionSpec& m) {

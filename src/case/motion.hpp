@@ -14,6 +14,10 @@ struct BodyState {
 };
 
 BodyState evaluate_motion(const MotionSpec& m, double t);
+// A chain of movements expanded into time segments up to time_max (or its finish); throws CaseError naming
+// `file` and the movement's line for an id that is not there or a loop of over 1e6 pieces.
+std::vector<MotionSegment> expand_chain(const MotionChain& chain, double time_max, const std::string& file,
+                                        int line);
 // Warnings about a motion (e.g. outside Madsen's validity limit); empty if none.
 std::vector<std::string> motion_warnings(const MotionSpec& m);
 

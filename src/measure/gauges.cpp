@@ -33,6 +33,25 @@ double elevation_from_sums(const GaugeSpec& g, const GaugeProbe& p, const double
   return wet ? g.zmax : g.zmin;
 }
 
+// The same along any line: the surface point (x, y, z) where the kernel sum first drops below the threshold
+// after having been at or above it; the line's end if it never drops, its start if it is dry.
+std::vector<double> line_surface_from_sums(const GaugeSpec& g, const GaugeProbe& p, const double* sums, double threshold) {
+  double prev = sums[0], at = 0;
+  bool wet = prev >= threshold, found = false;
+  for (int k = 1; k < p.samples && !found; ++k) {
+    const double s = sums[k * kProbeSums];
+    if (wet && s < threshold) {
+      at = (k - 1) + (prev - threshold) / (prev - s);
+      found = true;
+    }
+    wet = wet || s >= threshold;
+    prev = s;
+  }
+  if (!found) at = wet ? double(p.samples - 1) : 0.0;
+  const Vec3d x = found || !wet ? p.point + p.step * at : g.to;
+  return {x.x, x.y, x.z};
+}
+
 }  // namespace
 
 ProbeContext make_probe_context(const Constants& c) {
@@ -62,6 +81,14 @@ GaugeProbe make_probe(const GaugeSpec& g, const Constants& c) {
       p.zlo = g.zmin - support;
       p.zhi = g.zmax + support;
       break;
+    case GaugeSpec::Kind::Line: {
+      p.kind = kProbeLine;
+      const Vec3d span = g.to - g.point;
+      const double len = norm(span), dz = g.dz > 0 ? g.dz : 0.25 * c.dp;
+      p.samples = int(std::floor(len / dz)) + 1;
+      p.step = len > 0 ? span * (dz / len) : Vec3d();
+      break;
+    }
     case GaugeSpec::Kind::Velocity: p.kind = kProbeVelocity; break;
     case GaugeSpec::Kind::Pressure: p.kind = kProbePressure; break;
     case GaugeSpec::Kind::MaxZ: {
@@ -107,6 +134,7 @@ std::vector<double> probe_row(const GaugeSpec& g, const GaugeProbe& p, const Con
       return {sums[1] / sums[0], sums[2] / sums[0], sums[3] / sums[0], sums[0]};
     case GaugeSpec::Kind::Pressure: return {sums[0] >= 0.5 ? sums[1] / sums[0] : kNaN, sums[0]};
     case GaugeSpec::Kind::MaxZ: return {sums[0]};
+    case GaugeSpec::Kind::Line: return line_surface_from_sums(g, p, sums, elevation_threshold(g, c));
   }
   return {};
 }
@@ -117,6 +145,7 @@ std::vector<std::string> GaugeRecorder::columns(GaugeSpec::Kind kind) {
     case GaugeSpec::Kind::Velocity: return {"time_s", "vx_m_s", "vy_m_s", "vz_m_s", "kernel_sum_1"};
     case GaugeSpec::Kind::Pressure: return {"time_s", "pressure_Pa", "kernel_sum_1"};
     case GaugeSpec::Kind::MaxZ: return {"time_s", "zmax_m"};
+    case GaugeSpec::Kind::Line: return {"time_s", "x_m", "y_m", "z_m"};
   }
   return {};
 }

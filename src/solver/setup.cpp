@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "case/lattice_drawing.hpp"
 #include "shoal/core/error.hpp"
 
 namespace shoal {
@@ -71,6 +72,14 @@ SimulationSetup make_setup(const CaseSpec& spec) {
 
   double top = -1e300, bottom = 1e300;
   for (const auto& f : spec.geometry.fluid) { top = std::max(top, f.max.z); bottom = std::min(bottom, f.min.z); }
+  if (!spec.geometry.drawing.empty() && !(p.number("hswl") > 0)) {
+    // the drawn water: its top particle to its lowest, plus one dp (as the DualSPHysics reader's auto hswl)
+    LatticeDrawing d = spec.geometry.drawing;
+    d.dp = c.dp;
+    const DrawnExtent x = drawn_extent(d, rasterize(d));
+    top = x.fluid_max.z - x.fluid_min.z + c.dp;
+    bottom = 0;
+  }
   c.hswl = p.number("hswl") > 0 ? p.number("hswl") : top - bottom;
   const double g = norm(c.gravity);
   if (p.number("speedsound") > 0) {

@@ -79,7 +79,10 @@ TEST(StillWater2D, StandardShiftingKeepsTheSurfaceAndTheHydrostaticPressure) {
       {"nofixed", "lind"},    {"full", "skillen"}, {"full", "lind"}};
 #else
   const char* dp = "0.02";
-  const std::vector<std::pair<const char*, const char*>> settings = {{"full", "lind"}, {"nobound", "skillen"}};
+  // One setting (the test budget): Skillen's form, the one users run. With SHOAL_TEST_SHIFT_TFS=0 it fails on
+  // the surface, +12.8 mm against the 5-mm bound (measured 2026-12-22; full + lind, now slow only, fails by
+  // 4,234 % hydrostatic error and 1,019 particles lost).
+  const std::vector<std::pair<const char*, const char*>> settings = {{"nobound", "skillen"}};
 #endif
   const char* tfs = std::getenv("SHOAL_TEST_SHIFT_TFS");  // (set it to 0 to see the test fail on the defect)
   for (const auto& [mode, form] : settings) {
@@ -121,11 +124,9 @@ TEST(StillWater2D, StandardShiftingKeepsTheSurfaceAndTheHydrostaticPressure) {
     std::printf("standard shifting %s + %s, dp %s: hydrostatic error %.3f %%, surface %+.2f mm after 2 s\n", mode,
                 form, dp, 100 * err, 1000 * level);
     EXPECT_EQ(s.fluid_final, s.fluid_initial);
-    // Lind's shift, A h^2 grad C, does not shrink with the flow: at dp 0.02 (h twice the case's) it holds the
-    // interior 1.7 % off hydrostatic (measured), 0.69-0.83 % at dp 0.01. The CI sibling allows it 2.5 %; the
-    // defect (no threshold) is thousands of percent, and the surface bound is the same 1 % for all.
-    const bool coarse_lind = std::string(form) == "lind" && std::string(dp) == "0.02";
-    EXPECT_LT(err, coarse_lind ? 0.025 : 0.01);
+    // 1 % of rho g H0 inside: Lind's shift, A h^2 grad C, holds the interior 0.69-0.83 % off hydrostatic at
+    // dp 0.01 (measured), the defect (no threshold) thousands of percent; the surface within 1 % of H0.
+    EXPECT_LT(err, 0.01);
     EXPECT_LT(std::abs(level), 0.01 * H0);
   }
 }

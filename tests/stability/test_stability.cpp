@@ -310,9 +310,13 @@ const std::vector<HardCase>& ci_cases() {
 // three impacts (plunge, drop, jet: 6-30 s a row on 2 cores) with every formulation, and the four long cases
 // (sloshing, low h/dp, still water 8 s, steep waves: 45-150 s a row) with the standard formulation; their other
 // rows run in the slow matrix (test_stability_slow). What a slow row guards has a CI sibling on both sides: its
-// formulation through three violent impacts, and its case with the standard formulation.
+// formulation through three violent impacts, and its case with the standard formulation. The plunge's
+// advanced and advanced_ale rows (57-69 s each in a slow CI hour) are slow too: the plunge still runs
+// advanced_ale_ncp and advanced_ale2 (advanced shifting with ALE in both forms), and the drop and the jet run
+// advanced and advanced_ale themselves.
 bool slow_row(const std::string& hard_case, const std::string& formulation) {
   const bool impact = hard_case == "DamBreak2DPlunge" || hard_case == "DropIntoPool" || hard_case == "JetOnPlate";
+  if (hard_case == "DamBreak2DPlunge" && (formulation == "advanced" || formulation == "advanced_ale")) return true;
   return !impact && formulation != "standard";
 }
 

@@ -271,3 +271,28 @@ TEST(Cli, OverlappingSolidsLoad) {
 }
 
 }  // namespace
+
+namespace {
+
+// shoal convert: a DualSPHysics case in, a Shoal case out that `shoal check` reads; bad uses exit 2.
+TEST(Cli, ConvertWritesACaseThatChecksAndRefusesBadUse) {
+  const std::string in = std::string(SHOAL_SOURCE_DIR) + "/tests/data/PistonWaves_Def.xml";
+  const fs::path out = temp_path("converted.xml");
+  fs::remove(out);
+  EXPECT_EQ(shoal("convert " + in + " -o " + out.string()).code, 0);
+  EXPECT_EQ(shoal("check " + out.string()).code, 0);
+  const Result again = shoal("convert " + in + " -o " + out.string());  // it exists: --force to replace it
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(shoal("convert " + in + " -o " + out.string() + " --force").code, 0);
+  const Result no_out = shoal("convert " + in);
+  EXPECT_EQ(no_out.code, 2);
+  EXPECT_NE(no_out.err.find("-o FILE.xml"), std::string::npos) << no_out.err;
+  const Result shoal_case = shoal("convert " + std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml -o " +
+                                  temp_path("again.xml").string());
+  EXPECT_EQ(shoal_case.code, 2);
+  EXPECT_NE(shoal_case.err.find("in Shoal's format already"), std::string::npos) << shoal_case.err;
+  fs::remove(out);
+}
+
+}  // namespace

@@ -7,6 +7,7 @@
 // where that folder is absent the count tests skip and say so, the rest use small cases written here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,8 @@
 #include "case/dualsphysics_reader.hpp"
 #include "case/lattice_drawing.hpp"
 #include "case/loader.hpp"
+#include "case/motion.hpp"
+#include "measure/gauges.hpp"
 #include "shoal/core/error.hpp"
 #include "solver/simulation.hpp"
 
@@ -211,17 +214,204 @@ TEST(DualSphysics, WhatIsNotSupportedIsRefusedWithItsLine) {
     EXPECT_NE(e.find(b.words), std::string::npos) << "expected '" << b.words << "' in: " << e;
     EXPECT_EQ(e.rfind("dsph.xml:1: ", 0), 0u) << "no file and line in: " << e;
   }
-  // elements of a whole block Shoal does not read yet
-  std::string motion = dsph_case();
-  motion.replace(motion.find("</casedef>"), 0, "<motion><objreal ref=\"0\"/></motion>");
-  EXPECT_NE(error_of(motion).find("<casedef><motion>"), std::string::npos) << error_of(motion);
-  std::string paddles = dsph_case();
-  paddles.replace(paddles.find("<parameters>"), 0, "<special><wavepaddles/></special>");
-  EXPECT_NE(error_of(paddles).find("<special><wavepaddles>"), std::string::npos) << error_of(paddles);
   // a key left out because it is at the default that changes nothing is listed, not silent
   const CaseSpec s = load_case_from_string(dsph_case("", "", "<parameter key=\"Boundary\" value=\"1\"/>"), "dsph.xml");
   ASSERT_EQ(s.notes.size(), 1u);
   EXPECT_NE(s.notes[0].find("'Boundary'"), std::string::npos) << s.notes[0];
+}
+
+// A moving box (mk 1) in the small tank, and motions on it: what a chain of movements does at every time.
+std::string moving_case(const std::string& motion, const std::string& special = "") {
+  std::string xml = dsph_case("", "<setmkbound mk=\"1\"/><drawbox><boxfill>solid</boxfill>"
+                                  "<point x=\"0.8\" y=\"-1\" z=\"0.6\"/><size x=\"0.1\" y=\"2\" z=\"0.1\"/></drawbox>");
+  xml.replace(xml.find("</casedef>"), 0, "<motion>" + motion + "</motion>");
+  if (!special.empty()) xml.replace(xml.find("<parameters>"), 0, "<special>" + special + "</special>");
+  return xml;
+}
+
+double x_at(const MotionSpec& m, double t) { return evaluate_motion(m, t).displacement.x; }
+
+TEST(DualSphysics, MotionChainsLoopUntilFinish) {
+  // mvrect 0.5 s at +1 m/s, then 0.5 s at -1 m/s, looping, from t = 0.1 to finish = 2 (DualSPHysics' <begin>)
+  const CaseSpec s = load_case_from_string(
+      moving_case("<objreal ref=\"1\"><begin mov=\"1\" start=\"0.1\" finish=\"2\"/>"
+                  "<mvrect id=\"1\" duration=\"0.5\" next=\"2\"><vel x=\"1\"/></mvrect>"
+                  "<mvrect id=\"2\" duration=\"0.5\" next=\"1\"><vel x=\"-1\"/></mvrect></objreal>"),
+      "dsph.xml", {{"TimeMax", "3"}});
+  ASSERT_EQ(s.motions.size(), 1u);
+  const MotionSpec& m = s.motions[0];
+  EXPECT_EQ(m.segments.size(), 4u);  // [0.1, 0.6), [0.6, 1.1), [1.1, 1.6), [1.6, 2)
+  EXPECT_EQ(x_at(m, 0.05), 0.0);
+  EXPECT_NEAR(x_at(m, 0.35), 0.25, 1e-12);
+  EXPECT_NEAR(x_at(m, 0.6), 0.5, 1e-12);
+  EXPECT_NEAR(x_at(m, 0.85), 0.25, 1e-12);
+  EXPECT_NEAR(x_at(m, 1.35), 0.25, 1e-12);
+  EXPECT_NEAR(evaluate_motion(m, 1.35).velocity.x, 1.0, 1e-12);
+  EXPECT_NEAR(evaluate_motion(m, 1.85).velocity.x, -1.0, 1e-12);
+  EXPECT_NEAR(x_at(m, 2.5), 0.1, 1e-12);  // stopped at finish: 0.5 - 0.4
+  EXPECT_EQ(evaluate_motion(m, 2.5).velocity.x, 0.0);
+  // the box's particles (mk 1) move by it; the tank (mk 0) stays fixed
+  Simulation sim(load_case_from_string(
+      moving_case("<objreal ref=\"1\"><begin mov=\"1\"/><mvrect id=\"1\" duration=\"1\"><vel x=\"1\"/></mvrect></objreal>"),
+      "dsph.xml"));
+  long moving = 0, fixed = 0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) {
+    moving += sim.particles().type[i] == kMovingBound && sim.particles().body[i] == 1;
+    fixed += sim.particles().type[i] == kFixedBound;
+  }
+  EXPECT_EQ(moving, 3 * 3);  // nodes x = 0.8 .. 0.9, z = 0.6 .. 0.7
+  EXPECT_EQ(fixed, 61);  // the tank
+}
+
+TEST(DualSphysics, WaitSinusoidAndNull) {
+  // wait 0.2 s, then a sinusoid on z (0.5 Hz, 0.1 m, phase 90 degrees) for 1 s, then rest; mvnull never moves
+  const CaseSpec s = load_case_from_string(
+      moving_case("<objreal ref=\"1\"><begin mov=\"1\"/><wait id=\"1\" duration=\"0.2\" next=\"2\"/>"
+                  "<mvrectsinu id=\"2\" duration=\"1\" anglesunits=\"degrees\"><freq z=\"0.5\"/><ampl z=\"0.1\"/>"
+                  "<phase z=\"90\"/></mvrectsinu></objreal>"),
+      "dsph.xml", {{"TimeMax", "3"}});
+  const MotionSpec& m = s.motions[0];
+  const auto z = [&](double t) { return evaluate_motion(m, t).displacement.z; };
+  EXPECT_EQ(z(0.1), 0.0);
+  const double pi = std::acos(-1.0);
+  // z = A (sin(2 pi f tau + pi/2) - 1): zero at the start of the segment, continuous
+  EXPECT_NEAR(z(0.7), 0.1 * (std::sin(pi * 0.5 + pi / 2) - 1), 1e-12);
+  EXPECT_NEAR(evaluate_motion(m, 0.7).velocity.z, 0.1 * pi * std::cos(pi * 0.5 + pi / 2), 1e-12);
+  EXPECT_NEAR(z(2.0), 0.1 * (std::sin(pi + pi / 2) - 1), 1e-12);  // at rest where the sinusoid ended
+  const CaseSpec n = load_case_from_string(moving_case("<objreal ref=\"1\"><begin mov=\"5\"/><mvnull id=\"5\"/></objreal>"),
+                                           "dsph.xml", {{"TimeMax", "3"}});
+  EXPECT_EQ(norm(evaluate_motion(n.motions[0], 1.0).displacement), 0.0);
+}
+
+// tests/data/PistonWaves_Def.xml is cases/PistonWaves.xml in DualSPHysics' format: the same paddle, damping,
+// gauges and particles (its lattice starts where Shoal's generator puts PistonWaves' particles at dp 0.03).
+TEST(DualSphysics, PistonWavesInBothFormatsIsOneCase) {
+  const CaseSpec d = load_case(std::string(SHOAL_SOURCE_DIR) + "/tests/data/PistonWaves_Def.xml");
+  const CaseSpec s = load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml");
+  ASSERT_EQ(d.motions.size(), 1u);
+  ASSERT_EQ(s.motions.size(), 1u);
+  const PistonWave& a = d.motions[0].piston;
+  const PistonWave& b = s.motions[0].piston;
+  EXPECT_EQ(d.motions[0].kind, MotionSpec::Kind::Piston);
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_EQ(a.period, b.period);
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.order, b.order);
+  EXPECT_EQ(a.ramp_periods, b.ramp_periods);
+  EXPECT_EQ(a.gravity, b.gravity);
+  for (double t : {0.0, 0.7, 1.9, 3.3, 12.0}) {
+    EXPECT_EQ(x_at(d.motions[0], t), x_at(s.motions[0], t)) << t;
+    EXPECT_EQ(evaluate_motion(d.motions[0], t).velocity.x, evaluate_motion(s.motions[0], t).velocity.x) << t;
+  }
+  ASSERT_EQ(d.damping.size(), 1u);
+  EXPECT_EQ(d.damping[0].origin.x, s.damping[0].origin.x);
+  EXPECT_EQ(d.damping[0].length, s.damping[0].length);
+  EXPECT_EQ(d.damping[0].overlimit, s.damping[0].overlimit);
+  EXPECT_EQ(d.damping[0].redumax, s.damping[0].redumax);
+  ASSERT_EQ(d.gauges.gauges.size(), s.gauges.gauges.size());
+  EXPECT_EQ(d.gauges.interval, s.gauges.interval);
+  for (std::size_t i = 0; i < d.gauges.gauges.size(); ++i) {
+    const GaugeSpec &g = d.gauges.gauges[i], &h = s.gauges.gauges[i];
+    EXPECT_EQ(g.name, h.name);
+    EXPECT_EQ(g.kind, h.kind);
+    EXPECT_EQ(g.point.x, h.point.x);
+    EXPECT_EQ(g.point.z, h.point.z);
+    EXPECT_EQ(g.zmin, h.zmin);
+    EXPECT_EQ(g.zmax, h.zmax);
+  }
+  // the fluid and the piston are the same particles (to rounding); the fixed walls differ where the lattice
+  // cannot follow Shoal's tank (the far wall 0.01 m further out, the wall behind the piston 0.01 m)
+  Simulation sd(d), ss(s);
+  const auto positions = [](const Particles& p, ParticleType t) {
+    std::vector<std::pair<double, double>> v;
+    for (std::size_t i = 0; i < p.size(); ++i) if (p.type[i] == t) v.push_back({p.pos[i].x, p.pos[i].z});
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for (ParticleType t : {kFluid, kMovingBound}) {
+    const auto u = positions(sd.particles(), t), w = positions(ss.particles(), t);
+    ASSERT_EQ(u.size(), w.size()) << int(t);
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      ASSERT_NEAR(u[i].first, w[i].first, 1e-9) << i;
+      ASSERT_NEAR(u[i].second, w[i].second, 1e-9) << i;
+    }
+  }
+  EXPECT_EQ(sd.setup().constants.c0, ss.setup().constants.c0);
+  EXPECT_EQ(sd.setup().constants.h, ss.setup().constants.h);
+}
+
+TEST(DualSphysics, MotionsPaddlesDampingAndGaugesRefuseWhatTheyDoNotRead) {
+  const std::string rect = "<objreal ref=\"1\"><begin mov=\"1\"/><mvrect id=\"1\" duration=\"1\"><vel x=\"1\"/></mvrect></objreal>";
+  const std::string piston = "<wavepaddles><piston><mkbound value=\"1\"/><depth value=\"0.5\"/>"
+                             "<waveheight value=\"0.05\"/><waveperiod value=\"1\"/></piston></wavepaddles>";
+  struct Bad {
+    std::string xml, words;
+  };
+  const std::vector<Bad> bad = {
+      {moving_case("<objreal ref=\"1\"><begin mov=\"1\"/><mvrot id=\"1\" duration=\"1\"/></objreal>"),
+       "the movement <mvrot>"},
+      {moving_case("<objreal ref=\"1\"><begin mov=\"7\"/><mvnull id=\"1\"/></objreal>"), "no movement with id 7"},
+      {moving_case("<objreal ref=\"1\"><begin mov=\"1\"/><mvrect id=\"1\"><vel x=\"1\"/></mvrect></objreal>"),
+       "missing attribute 'duration'"},
+      {moving_case("<objreal ref=\"1\"><begin mov=\"1\"/><mvrectsinu id=\"1\" duration=\"1\"><freq x=\"1\"/>"
+                   "<ampl x=\"1\"/><phase x=\"1\"/></mvrectsinu></objreal>"), "needs the attribute 'anglesunits'"},
+      {moving_case("<obj><objreal ref=\"1\"/></obj>"), "<obj> in <motion>"},
+      {moving_case("<objreal ref=\"7\"><begin mov=\"1\"/><mvnull id=\"1\"/></objreal>"),
+       "mk 7 moves, but no boundary is drawn with it"},
+      {moving_case(rect, piston), "mk 1 already moves by its <objreal>"},
+      {moving_case(rect, "<wavepaddles><flap><mkbound value=\"1\"/></flap></wavepaddles>"), "the wave paddle <flap>"},
+      {moving_case(rect, "<wavepaddles><piston><mkbound value=\"1\"/><depth value=\"0.5\"/></piston></wavepaddles>"),
+       "<waveheight> and <waveperiod> must be given"},
+      {moving_case(rect, "<damping><dampingbox/></damping>"), "<dampingbox>"},
+      {moving_case(rect, "<damping><dampingzone><limitmin x=\"1\" y=\"0\" z=\"0\"/><limitmax x=\"2\" y=\"0\" z=\"0\"/>"
+                         "<domain zmin=\"0\" zmax=\"1\"/></dampingzone></damping>"), "bounded by a <domain>"},
+      {moving_case(rect, "<gauges><force name=\"F\"/></gauges>"), "the gauge <force>"},
+      {moving_case(rect, "<gauges><swl name=\"S\"><point0 x=\"0\" y=\"0\" z=\"0.1\"/><point2 x=\"0\" y=\"0\" z=\"0.1\"/></swl></gauges>"),
+       "point0 and point2 are the same point"},
+      {moving_case(rect, "<tides/>"), "<special><tides>"},
+  };
+  for (const auto& b : bad) {
+    const std::string e = error_of(b.xml);
+    EXPECT_NE(e.find(b.words), std::string::npos) << "expected '" << b.words << "' in: " << e;
+    EXPECT_EQ(e.rfind("dsph.xml:1: ", 0), 0u) << "no file and line in: " << e;
+  }
+  // a paddle on an mk whose <objreal> holds <mvnull>, as DualSPHysics writes it; switched-off parts are not read
+  const CaseSpec p = load_case_from_string(
+      moving_case("<objreal ref=\"1\"><begin mov=\"1\"/><mvnull id=\"1\"/></objreal>",
+                  piston + "<_gauges><force name=\"F\"/></_gauges><damping active=\"false\"><dampingbox/></damping>"),
+      "dsph.xml");
+  ASSERT_EQ(p.motions.size(), 1u);
+  EXPECT_EQ(p.motions[0].kind, MotionSpec::Kind::Piston);
+  EXPECT_EQ(p.motions[0].piston.order, 1);  // DualSPHysics' default waveorder
+  EXPECT_TRUE(p.damping.empty());
+}
+
+// DualSPHysics' <swl> on a line that is not vertical (CaseDambreakVal2D's Swl_z003 runs along the floor): the
+// point where the water ends along it. On the small tank's square block (fluid x, z = 0.05 ... 0.5) the front
+// found along z = 0.2 stands as far beyond the last column as the surface found on a vertical line at x = 0.25
+// stands above the top row: the block's lattice is the same both ways, and both lines are more than 2h from
+// the other faces. (Tolerance 1e-9 m: the same sums in another order.)
+TEST(DualSphysics, SwlAlongAnyLineFindsTheFront) {
+  const std::string gauges =
+      "<gauges><swl name=\"front\"><point0 x=\"0.1\" y=\"0\" z=\"0.2\"/><point2 x=\"0.9\" y=\"0\" z=\"0.2\"/></swl>"
+      "<swl name=\"level\"><point0 x=\"0.25\" y=\"0\" z=\"0.1\"/><point2 x=\"0.25\" y=\"0\" z=\"0.9\"/></swl></gauges>";
+  std::string xml = dsph_case("<rhopgradient value=\"1\"/>");  // rho0 everywhere, so the block is the same both ways
+  xml.replace(xml.find("<parameters>"), 0, "<special>" + gauges + "</special>");
+  const CaseSpec spec = load_case_from_string(xml, "dsph.xml");
+  ASSERT_EQ(spec.gauges.gauges.size(), 2u);
+  EXPECT_EQ(spec.gauges.gauges[0].kind, GaugeSpec::Kind::Line);
+  EXPECT_EQ(spec.gauges.gauges[1].kind, GaugeSpec::Kind::Elevation);
+  EXPECT_EQ(spec.gauges.interval, 0.05);  // DualSPHysics' default computedt: TimeOut
+  Simulation sim(spec);
+  const std::vector<double> front = GaugeRecorder::evaluate(spec.gauges.gauges[0], sim.setup().constants, sim.particles());
+  const std::vector<double> level = GaugeRecorder::evaluate(spec.gauges.gauges[1], sim.setup().constants, sim.particles());
+  ASSERT_EQ(front.size(), 3u);
+  ASSERT_EQ(level.size(), 1u);
+  EXPECT_EQ(GaugeRecorder::columns(GaugeSpec::Kind::Line), (std::vector<std::string>{"time_s", "x_m", "y_m", "z_m"}));
+  EXPECT_GT(front[0], 0.5);
+  EXPECT_LT(front[0], 0.55);
+  EXPECT_NEAR(front[0] - 0.5, level[0] - 0.5, 1e-9);
+  EXPECT_NEAR(front[2], 0.2, 1e-12);
 }
 
 }  // namespace

@@ -2,7 +2,9 @@
 # On the GPU machine: NVIDIA's compute-sanitizer over the CUDA backend (issue 29). Steps:
 #   build      build-gpu (CUDA on, MPI off, -lineinfo so reports name the source line): shoal, test_cuda_backend
 #   memcheck   every CUDA test under memcheck (out-of-bounds and misaligned accesses, leaks of device memory),
-#              one test per process so that a slow one cannot hide the others; TEST_TIMEOUT s each (300)
+#              one test per process so that a slow one cannot hide the others; TEST_TIMEOUT s each (300);
+#              FILTER (an extended regex over Suite.Name) picks some of them
+#   racecheck  the same over the CUDA tests under racecheck (shared-memory hazards)
 #   checks     racecheck (shared-memory hazards), initcheck (reads of device memory never written) and synccheck
 #              over short runs of shoal itself: the dam break (every term family the CUDA tests use), PistonWaves
 #              (moving piston, gauges), a periodic case with divergence cleaning; STEPS steps each (20)
@@ -40,16 +42,17 @@ for s in "${steps[@]}"; do
       "$cmake" --build build-gpu -j "$(nproc)" --target shoal test_cuda_backend > build-gpu.build.log 2>&1 ||
         { grep -m20 -B2 -A8 error build-gpu.build.log; exit 1; }
       echo "sanitize_cuda: built in $((SECONDS - t0)) s" ;;
-    memcheck)
+    memcheck|racecheck)
       build-gpu/tests/test_cuda_backend --gtest_list_tests > /tmp/cuda_tests.txt
       suite=
       while read -r line; do
         [[ $line == Running* ]] && continue
         if [[ $line == *. ]]; then suite=$line; continue; fi
         name=${line%% *}
-        sanitize memcheck "$suite$name" "${TEST_TIMEOUT:-300}" build-gpu/tests/test_cuda_backend \
+        [[ -z ${FILTER:-} || $suite$name =~ $FILTER ]] || continue
+        sanitize "$s" "$suite$name" "${TEST_TIMEOUT:-300}" build-gpu/tests/test_cuda_backend \
           --gtest_filter="$suite$name"
-        grep -m3 -E "^\[  (PASSED|FAILED|SKIPPED) " "$out/sanitize_memcheck_$suite$name.txt" | sed 's/^/     /'
+        grep -m3 -E "^\[  (PASSED|FAILED|SKIPPED) " "$out/sanitize_${s}_$suite$name.txt" | sed 's/^/     /'
       done < /tmp/cuda_tests.txt ;;
     checks)
       n=${STEPS:-20}
