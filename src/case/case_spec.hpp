@@ -107,6 +107,8 @@ struct DrawOp {
   int mk = 0;           // DualSPHysics' mk of the fluid or boundary drawn
   Vec3d min, max;       // the box, after the command's transformation (a translation)
   unsigned faces = kFaceSolid;
+  bool fill = false;    // DualSPHysics' fillbox (modefill void): the empty nodes of the box reachable from the
+  Vec3d seed;           // seed's node through empty nodes (6 neighbours; 4 in 2D), instead of every node
   SourceRef src;
 };
 

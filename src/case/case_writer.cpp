@@ -96,7 +96,7 @@ struct Writer {
     for (const auto& op : d.ops) {
       const char* kind = op.kind == DrawOp::Kind::Fluid ? "fluid" : op.kind == DrawOp::Kind::Bound ? "bound" : "void";
       out << "      <box" << attr("draw", kind) << attr("mk", std::to_string(op.mk)) << attr("min", vec(op.min, true))
-          << attr("max", vec(op.max, true)) << attr("faces", faces_text(op.faces))
+          << attr("max", vec(op.max, true)) << (op.fill ? attr("seed", vec(op.seed, true)) : attr("faces", faces_text(op.faces)))
           << attr("comment", op.src.file + ":" + std::to_string(op.src.line)) << "/>\n";
     }
     for (const auto& [mk, index] : d.moving)

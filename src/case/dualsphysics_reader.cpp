@@ -160,6 +160,37 @@ struct DsphReader : Xml {
     spec.geometry.drawing.ops.push_back(op);
   }
 
+  // <fillbox x y z> (the seed) <modefill>void</modefill> <point> <size>|<endpoint>: the empty nodes of the box
+  // that the seed's node reaches through empty nodes take what is drawn (water poured into drawn walls).
+  void fill_box(const XMLElement* e) {
+    check_attributes(e, {"x", "y", "z"});
+    check_children(e, {"modefill", "point", "size", "endpoint"});
+    const XMLElement* m = child(e, "modefill");
+    const std::string mode = trim(m->GetText() ? m->GetText() : "");
+    if (mode != "void") unsupported(m, "modefill '" + mode + "' (only void: the empty nodes)");
+    DrawOp op;
+    op.kind = kind;
+    op.mk = mk;
+    op.fill = true;
+    op.seed = xyz(e) + offset;
+    const XMLElement* p = child(e, "point");
+    check_attributes(p, {"x", "y", "z"});
+    op.min = xyz(p) + offset;
+    if (const XMLElement* s = e->FirstChildElement("size")) {
+      check_attributes(s, {"x", "y", "z"});
+      op.max = op.min + xyz(s);
+    } else if (const XMLElement* q = e->FirstChildElement("endpoint")) {
+      check_attributes(q, {"x", "y", "z"});
+      op.max = xyz(q) + offset;
+    } else {
+      fail(e, "missing <size> or <endpoint>");
+    }
+    if (op.max.x < op.min.x || op.max.y < op.min.y || op.max.z < op.min.z)
+      fail(e, "the box has a negative size", "give a size >= 0 on every axis");
+    op.src = {file, e->GetLineNum()};
+    spec.geometry.drawing.ops.push_back(op);
+  }
+
   void mainlist(const XMLElement* e) {
     for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
       if (switched_off(c)) continue;
@@ -191,7 +222,9 @@ struct DsphReader : Xml {
         draw_box(c);
       } else if (n == "rotate" || n == "rotateline" || n == "rotateadv" || n == "scale") {
         unsupported(c, "<" + n + "> (only translations: <move> and <matrixreset>)");
-      } else if (n == "drawprism" || n == "drawcylinder" || n == "fillbox" || n == "drawbeach" || n == "drawsphere") {
+      } else if (n == "fillbox") {
+        fill_box(c);
+      } else if (n == "drawprism" || n == "drawcylinder" || n == "drawbeach" || n == "drawsphere") {
         unsupported(c, "<" + n + "> (boxes only so far)");
       } else if (n.rfind("drawfile", 0) == 0) {
         unsupported(c, "<" + n + "> (geometry from a file); convert the geometry to boxes or use Shoal's format");

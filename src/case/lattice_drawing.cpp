@@ -1,6 +1,7 @@
 #include "case/lattice_drawing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -56,6 +57,30 @@ LatticeNodes rasterize(const LatticeDrawing& d, double max_nodes) {
         for (long j = j0; j <= j1; ++j)
           for (long i = i0; i <= i1; ++i) out.owner[std::size_t(i + out.n[0] * (j + out.n[1] * k))] = value;
     };
+    if (op.fill) {  // a flood fill from the seed through the box's empty nodes
+      if (value == 0) continue;  // (void over empty nodes changes nothing)
+      long s[3];
+      for (int a = 0; a < 3; ++a) s[a] = node_of(axis(op.seed, a), axis(d.pointmin, a), d.dp);
+      const auto inside = [&](long i, long j, long k) {
+        return i >= lo[0] && i <= hi[0] && j >= lo[1] && j <= hi[1] && k >= lo[2] && k <= hi[2];
+      };
+      const auto at = [&](long i, long j, long k) { return std::size_t(i + out.n[0] * (j + out.n[1] * k)); };
+      if (!inside(s[0], s[1], s[2]) || out.owner[at(s[0], s[1], s[2])] != 0) continue;
+      std::vector<std::array<long, 3>> stack{{s[0], s[1], s[2]}};
+      out.owner[at(s[0], s[1], s[2])] = value;
+      while (!stack.empty()) {
+        const auto [i, j, k] = stack.back();
+        stack.pop_back();
+        const long step[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (const auto& st : step) {
+          const long a = i + st[0], b = j + st[1], c = k + st[2];
+          if (!inside(a, b, c) || out.owner[at(a, b, c)] != 0) continue;
+          out.owner[at(a, b, c)] = value;
+          stack.push_back({a, b, c});
+        }
+      }
+      continue;
+    }
     if (op.faces & kFaceSolid) { fill(lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]); continue; }
     // A face is the first or last layer of the box's range, drawn where that layer lies on the lattice (the
     // front and back faces of a 2D case lie off its one y layer).

@@ -433,7 +433,7 @@ struct Reader {
         d.moving.push_back({mk, index});
         continue;
       }
-      check_attributes(c, {"draw", "mk", "min", "max", "faces", "comment"});
+      check_attributes(c, {"draw", "mk", "min", "max", "faces", "seed", "comment"});
       DrawOp op;
       const std::string draw = required(c, "draw");
       if (draw == "fluid") op.kind = DrawOp::Kind::Fluid;
@@ -447,6 +447,11 @@ struct Reader {
       std::string bad;
       if (c->Attribute("faces") && !parse_faces(c->Attribute("faces"), op.faces, bad))
         fail(c, "attribute 'faces': '" + bad + "' is not a face", "solid, left, right, front, back, bottom, top, joined by |");
+      if (c->Attribute("seed")) {
+        if (c->Attribute("faces")) fail(c, "give 'faces' or 'seed' (a fill from that point), not both");
+        op.fill = true;
+        op.seed = point(c, "seed", true);
+      }
       op.src = {file, c->GetLineNum()};
       d.ops.push_back(op);
     }

@@ -10,7 +10,8 @@ set(root ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1)
 add_library(shoal_fuzzed STATIC
   ${root}/src/case/loader.cpp ${root}/src/case/parameters.cpp ${root}/src/case/generate.cpp
-  ${root}/src/case/dualsphysics_reader.cpp ${root}/src/case/lattice_drawing.cpp
+  ${root}/src/case/dualsphysics_reader.cpp ${root}/src/case/dualsphysics_special.cpp ${root}/src/case/motion.cpp
+  ${root}/src/case/lattice_drawing.cpp
   ${root}/src/solver/setup.cpp ${root}/src/solver/checkpoint.cpp ${root}/src/output/atomic_file.cpp)
 target_include_directories(shoal_fuzzed PUBLIC ${root}/include ${root}/src)
 target_compile_options(shoal_fuzzed PUBLIC ${sanitize} -fsanitize=fuzzer-no-link)

@@ -193,7 +193,7 @@ TEST(DualSphysics, WhatIsNotSupportedIsRefusedWithItsLine) {
        "<drawcylinder>: not supported in DualSPHysics cases yet"},
       {dsph_case("", "<drawfilestl file=\"a.stl\"/>"), "convert the geometry to boxes or use Shoal's format"},
       {dsph_case("", "<rotate ang=\"30\" x=\"0\" y=\"1\" z=\"0\"/>"), "<rotate>: not supported"},
-      {dsph_case("", "<fillbox x=\"0.1\" y=\"0\" z=\"0.1\"><modefill>void</modefill></fillbox>"), "<fillbox>"},
+      {dsph_case("", "<fillbox x=\"0.1\" y=\"0\" z=\"0.1\"><modefill>void</modefill></fillbox>"), "missing <point>"},
       {dsph_case("", "<setdrawmode mode=\"face\"/>"), "draw mode 'face'"},
       {dsph_case("", "<setmkbound mk=\"300\"/>"), "mk 300 is out of range [0, 239]"},
       {dsph_case("", "<drawbox><boxfill>middle</boxfill><point x=\"0\" y=\"0\" z=\"0\"/><size x=\"1\" y=\"1\" z=\"1\"/></drawbox>"),
@@ -412,6 +412,28 @@ TEST(DualSphysics, SwlAlongAnyLineFindsTheFront) {
   EXPECT_LT(front[0], 0.55);
   EXPECT_NEAR(front[0] - 0.5, level[0] - 0.5, 1e-9);
   EXPECT_NEAR(front[2], 0.2, 1e-12);
+}
+
+// <fillbox> with modefill void (water poured into walls drawn before it): the empty nodes the seed's node reaches
+// through empty nodes, inside the box. In the small tank (walls at x = 0 and 1, floor at z = 0; fluid already at
+// x, z = 0.05 ... 0.5) a fill of the box x 0 ... 1, z 0 ... 0.5 from (0.7, 0.2) takes the 19 x 10 inner nodes less
+// the 100 already fluid; a seed on a drawn node fills nothing; only `void` is read.
+TEST(DualSphysics, FillBoxPoursIntoTheEmptyNodesItReaches) {
+  const auto fill = [](const char* seed, const char* mode = "void") {
+    return dsph_case("", std::string("<setmkfluid mk=\"1\"/><fillbox ") + seed + "><modefill>" + mode +
+                             "</modefill><point x=\"0\" y=\"-1\" z=\"0\"/><size x=\"1\" y=\"2\" z=\"0.5\"/></fillbox>");
+  };
+  Simulation sim(load_case_from_string(fill("x=\"0.7\" y=\"0\" z=\"0.2\""), "dsph.xml"));
+  const Counts c = counts_of(sim.particles());
+  EXPECT_EQ(c.fluid, 100 + 19 * 10 - 100);
+  EXPECT_EQ(c.bound, 61);
+  Simulation on_wall(load_case_from_string(fill("x=\"1\" y=\"0\" z=\"0.2\""), "dsph.xml"));
+  EXPECT_EQ(counts_of(on_wall.particles()).fluid, 100);
+  const std::string e = error_of(fill("x=\"0.7\" y=\"0\" z=\"0.2\"", "full"));
+  EXPECT_NE(e.find("modefill 'full'"), std::string::npos) << e;
+  // the fill goes through shoal convert as a <box seed="...">
+  const CaseSpec spec = load_case_from_string(fill("x=\"0.7\" y=\"0\" z=\"0.2\""), "dsph.xml");
+  ASSERT_TRUE(spec.geometry.drawing.ops.back().fill);
 }
 
 }  // namespace
