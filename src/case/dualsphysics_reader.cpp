@@ -130,18 +130,9 @@ struct DsphReader : Xml {
     return faces;
   }
 
-  void draw_box(const XMLElement* e) {
-    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-      const std::string n = c->Name();
-      if (n == "layers") unsupported(c, "<layers> of a box (draw each layer as its own box)");
-      if (n != "boxfill" && n != "point" && n != "size" && n != "endpoint" && !switched_off(c))
-        fail(c, "unknown element inside <drawbox>", "known: boxfill, point, size, endpoint");
-    }
-    check_attributes(e, {});
-    DrawOp op;
-    op.kind = kind;
-    op.mk = mk;
-    op.faces = box_faces(e);
+  // The box of a drawing command (<point> and <size> or <endpoint>, moved by the current offset), added to the
+  // drawing with what `op` already says.
+  void add_box(const XMLElement* e, DrawOp& op) {
     const XMLElement* p = child(e, "point");
     check_attributes(p, {"x", "y", "z"});
     op.min = xyz(p) + offset;
@@ -160,6 +151,21 @@ struct DsphReader : Xml {
     spec.geometry.drawing.ops.push_back(op);
   }
 
+  void draw_box(const XMLElement* e) {
+    for (auto* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string n = c->Name();
+      if (n == "layers") unsupported(c, "<layers> of a box (draw each layer as its own box)");
+      if (n != "boxfill" && n != "point" && n != "size" && n != "endpoint" && !switched_off(c))
+        fail(c, "unknown element inside <drawbox>", "known: boxfill, point, size, endpoint");
+    }
+    check_attributes(e, {});
+    DrawOp op;
+    op.kind = kind;
+    op.mk = mk;
+    op.faces = box_faces(e);
+    add_box(e, op);
+  }
+
   // <fillbox x y z> (the seed) <modefill>void</modefill> <point> <size>|<endpoint>: the empty nodes of the box
   // that the seed's node reaches through empty nodes take what is drawn (water poured into drawn walls).
   void fill_box(const XMLElement* e) {
@@ -173,22 +179,7 @@ struct DsphReader : Xml {
     op.mk = mk;
     op.fill = true;
     op.seed = xyz(e) + offset;
-    const XMLElement* p = child(e, "point");
-    check_attributes(p, {"x", "y", "z"});
-    op.min = xyz(p) + offset;
-    if (const XMLElement* s = e->FirstChildElement("size")) {
-      check_attributes(s, {"x", "y", "z"});
-      op.max = op.min + xyz(s);
-    } else if (const XMLElement* q = e->FirstChildElement("endpoint")) {
-      check_attributes(q, {"x", "y", "z"});
-      op.max = xyz(q) + offset;
-    } else {
-      fail(e, "missing <size> or <endpoint>");
-    }
-    if (op.max.x < op.min.x || op.max.y < op.min.y || op.max.z < op.min.z)
-      fail(e, "the box has a negative size", "give a size >= 0 on every axis");
-    op.src = {file, e->GetLineNum()};
-    spec.geometry.drawing.ops.push_back(op);
+    add_box(e, op);
   }
 
   void mainlist(const XMLElement* e) {
