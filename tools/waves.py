@@ -37,7 +37,11 @@ def case_info(case_path):
                        phase=float(p.get("phase", "0")) * math.pi, start=float(p.get("start", "0")))
     ramp = float(p.get("ramp", "0")) * wave.T
     gauges = {g.get("name"): float(g.get("x")) for g in root.findall("gauges/elevation")}
-    wall = max(float(t.get("max").split()[0]) for t in root.findall("geometry/tank"))
+    # the far wall: a tank's end, or (a drawing, as shoal convert writes a DualSPHysics case) the farthest
+    # boundary box's; the domain's end if neither
+    ends = [float(t.get("max").split()[0]) for t in root.findall("geometry/tank")]
+    ends += [float(b.get("max").split()[0]) for b in root.findall("geometry/drawing/box") if b.get("draw") == "bound"]
+    wall = max(ends) if ends else float(root.find("geometry/domain").get("max").split()[0])
     damped = root.find("damping/zone") is not None
     return wave, ramp, gauges, wall, damped
 

@@ -6,9 +6,9 @@
 // follow Shoal's tank: the far wall inside the damping zone and the wall behind the paddle).
 //  - slow (test_regression_dualsphysics_slow): both cases at dp 0.03 for 10 s (five waves past x = 6.5 m);
 //    every elevation gauge of the DualSPHysics case within 5 % of H = 0.15 m (7.5 mm) of the Shoal case's at every
-//    sample. Why 5 %: the two runs differ only by those walls, and by 6 s they differ by at most 2.4 mm (1.6 %
-//    of H; measured 2026-12-22, x = 2, 5, 6 m); a paddle that did not move or moved wrong differs by the wave
-//    itself (75 mm).
+//    sample. Why 5 %: the two runs differ only by those walls, and over 10 s they differ by at most 3.0-5.8 mm
+//    (2.0-3.9 % of H, growing with time as the reflections from the walls that differ come in; 2.4 mm by 6 s;
+//    measured 2026-12-22); a paddle that did not move or moved wrong differs by the wave itself (75 mm).
 //  - CI sibling (test_regression_dualsphysics): the DualSPHysics case alone at dp 0.06 for 3.2 s (the
 //    ramp, the first trough and crest at x = 2 m): the paddle particles stand exactly where the paddle's motion puts
 //    them, and the crest at x = 2 m is at least half of the 0.15-m design height (the ramp has brought the paddle to
@@ -76,7 +76,9 @@ TEST(DualSphysicsPiston, GaugesFollowTheShoalCase) {
     ASSERT_EQ(u.size(), w.size()) << g;
     double worst = 0;
     for (std::size_t i = 0; i < u.size(); ++i) {
-      ASSERT_NEAR(u[i][0], w[i][0], 1e-6) << g << " row " << i;  // the same sample times
+      // the same samples: a gauge samples at the first step past its time, and the two runs' steps differ by up
+      // to one (1.8e-4 s measured; the wave moves the surface by under 0.05 mm in that time)
+      ASSERT_NEAR(u[i][0], w[i][0], 1e-3) << g << " row " << i;
       if (std::isfinite(u[i][1]) && std::isfinite(w[i][1])) worst = std::max(worst, std::abs(u[i][1] - w[i][1]));
     }
     std::printf("%s: the DualSPHysics-format case differs from the Shoal case by at most %.2f mm over 10 s\n", g,
