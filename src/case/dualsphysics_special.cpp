@@ -1,8 +1,6 @@
 #include "case/dualsphysics_special.hpp"
 
 #include <cmath>
-#include <limits>
-#include <sstream>
 
 #include "case/motion.hpp"
 
