@@ -1,11 +1,17 @@
 #!/usr/bin/env python3
-"""Wave gauges of a run against second-order Stokes theory.
+"""Wave gauges of a run against the theory of the wave its piston makes.
 
 usage: waves.py RUN_DIR [--plot waves.png] [--t0 T] [--t1 T]
-Reads the case (from run.json) for the piston's H, T, d and the elevation gauges' x, then per gauge:
-mean wave height and period from zero up-crossings of eta = z_surface - z_surface(t=0) inside the analysis window
-(after the ramp, once the wave train has arrived, before reflections from the end wall can return),
-the phase of the first harmonic against theory, and the errors. Prints a table, writes a PNG.
+Reads the case (from run.json) for the piston and the elevation gauges' x; eta = z_surface - z_surface(t=0).
+- Regular waves (second-order Stokes theory): per gauge, the mean wave height and period from zero up-crossings
+  inside the analysis window (after the ramp, once the wave train has arrived, before reflections from the end
+  wall can return), the phase of the first harmonic, and the errors.
+- Irregular waves (wave="irregular"): per gauge, Hm0, Tp, Tm01, Tm02 over the generated band and H1/3, Hmax
+  against the target sea (tools/wave_analysis.py rebuilds it from the case, as the paddle made it) over the same
+  window, and the reflection coefficient from the two closest gauges (Goda & Suzuki).
+- Focused groups: per gauge, the highest crest and its time against linear theory's.
+- Solitary waves: per gauge, the crest height and arrival; the celerity between gauges against sqrt(g (d + H)).
+Prints a table, writes a PNG.
 """
 import argparse
 import csv
@@ -18,7 +24,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import shoal_output as so  # noqa: E402
-from wave_theory import RegularWave  # noqa: E402
+import wave_analysis as wa  # noqa: E402
+from wave_theory import RegularWave, wavenumber  # noqa: E402
 
 
 def read_csv(path):
@@ -79,6 +86,10 @@ def main():
     ap.add_argument("--t1", type=float, default=None)
     args = ap.parse_args()
     info = so.run_info(args.run_dir)
+    piston = ET.parse(info["case"]).getroot().find("motions/piston")
+    kind = piston.get("wave", "regular") if piston is not None else "regular"
+    if kind != "regular":
+        return other_waves(args, info, piston, kind)
     wave, ramp, gauges, wall, damped = case_info(info["case"])
     d = wave.d
     print(f"piston waves: H = {wave.H} m, T = {wave.T} s, d = {d} m; L = {wave.L:.3f} m, c_g = {wave.cg:.3f} m/s; "
@@ -136,6 +147,123 @@ def main():
         fig.suptitle(f"{info.get('name', 'run')}: H = {wave.H} m, T = {wave.T} s, d = {d} m; "
                      f"dp = {info['constants']['dp']} m (H/dp = {wave.H / info['constants']['dp']:.1f})\n{what}",
                      fontsize=8)
+        fig.tight_layout()
+        fig.savefig(args.plot, dpi=110)
+        print("plot:", args.plot)
+    return 0
+
+
+def gauge_series(run_dir, case_path):
+    """(name, x, t, eta) of each elevation gauge, in x order, zeroed on its reading at t = 0."""
+    root = ET.parse(case_path).getroot()
+    out = []
+    for g in root.findall("gauges/elevation"):
+        path = os.path.join(run_dir, "gauges", g.get("name") + ".csv")
+        if os.path.exists(path):
+            _, data = read_csv(path)
+            out.append((g.get("name"), float(g.get("x")), data[:, 0], data[:, 1] - data[0, 1]))
+    return sorted(out, key=lambda r: r[1])
+
+
+def fnum(p, key, default=None):
+    v = p.get(key)
+    return float(v) if v is not None else default
+
+
+def other_waves(args, info, p, kind):
+    series = gauge_series(args.run_dir, info["case"])
+    d, start = fnum(p, "depth"), fnum(p, "start", 0.0)
+    dp = info["constants"]["dp"]
+    theory = {}
+    if kind == "solitary":
+        sol = wa.Solitary(fnum(p, "height"), d, start)
+        print(f"solitary wave: H = {sol.H} m, d = {d} m (H/d = {sol.H / d:.2f}), c = {sol.c:.3f} m/s; dp = {dp} m "
+              f"(H/dp = {sol.H / dp:.1f}), {info['timing']['steps']} steps, {info['timing']['wall_s']:.0f} s wall")
+        print(f"{'gauge':>10} {'x (m)':>6} {'crest (m)':>9} {'err':>7} {'t (s)':>7} {'theory t':>8}")
+        crests = []
+        for name, x, t, eta in series:
+            i = int(np.argmax(eta))
+            # the crest time between samples: the vertex of the parabola through the three samples around it
+            tc = t[i]
+            if 0 < i < len(t) - 1:
+                a, b, c = eta[i - 1], eta[i], eta[i + 1]
+                if a - 2 * b + c != 0:
+                    tc = t[i] + 0.5 * (a - c) / (a - 2 * b + c) * (t[i + 1] - t[i])
+            crests.append((x, tc))
+            theory[name] = lambda tt, x=x: sol.eta(x, tt)
+            print(f"{name:>10} {x:6.2f} {eta[i]:9.4f} {100 * (eta[i] / sol.H - 1):+6.1f}% {tc:7.3f} {sol.arrival(x):8.3f}")
+        for (xa, ta), (xb, tb) in zip(crests[:-1], crests[1:]):
+            c = (xb - xa) / (tb - ta)
+            print(f"celerity x = {xa:g}..{xb:g} m: {c:.3f} m/s ({100 * (c / sol.c - 1):+.1f}% of sqrt(g (d + H)))")
+    else:
+        sea = wa.SpectralSea(kind, fnum(p, "period"), d, hs=fnum(p, "height", 0.0), crest=fnum(p, "amplitude", 0.0),
+                             spectrum=p.get("spectrum", "jonswap"), gamma=fnum(p, "peakcoef", 3.3),
+                             waves=int(p.get("waves", "128")), fmin=fnum(p, "fmin"), fmax=fnum(p, "fmax"),
+                             discretization=p.get("discretization", "regular"), seed=int(p.get("randomseed", "1")),
+                             xfocus=fnum(p, "xfocus", 0.0), tfocus=fnum(p, "tfocus", 0.0), start=start,
+                             ramptime=fnum(p, "ramptime", 0.0))
+        band = (sea.fmin, sea.fmax)
+        # the slowest energy: the group velocity of the band's highest frequency
+        k = wavenumber(1 / sea.fmax, d)
+        cg_min = 0.5 * (2 * math.pi * sea.fmax / k) * (1 + 2 * k * d / math.sinh(2 * k * d))
+        for name, x, t, eta in series:
+            theory[name] = lambda tt, x=x: sea.eta(x, tt)
+        if kind == "irregular":
+            tg = sea.target()
+            print(f"irregular sea: Hs = {sea.hs} m, Tp = {sea.tp} s, {p.get('spectrum', 'jonswap')}, {sea.n} components "
+                  f"{band[0]:.3f}-{band[1]:.3f} Hz (repeats after {1 / sea.df:.1f} s); target Tm01 {tg['Tm01']:.3f} s, "
+                  f"Tm02 {tg['Tm02']:.3f} s; dp = {dp} m (Hs/dp = {sea.hs / dp:.1f}), {info['timing']['wall_s']:.0f} s wall")
+            print(f"{'gauge':>10} {'x (m)':>6} {'window (s)':>12} {'Hm0':>7} {'err':>6} {'Tp':>6} {'err':>6} {'Tm01':>6} "
+                  f"{'err':>6} {'Tm02':>6} {'err':>6} {'H1/3':>7} {'th.':>7} {'Hmax':>7} {'th.':>7}")
+            for name, x, t, eta in series:
+                t0 = args.t0 if args.t0 is not None else start + sea.ramptime + x / cg_min
+                t1 = args.t1 if args.t1 is not None else t[-1]
+                reps = math.floor((t1 - t0) * sea.df + 1e-9)
+                if reps >= 1 and args.t1 is None:  # whole repetitions: the record is an exact sample of the sea
+                    t1 = t0 + reps / sea.df
+                m = (t >= t0) & (t < t1 - 1e-9)
+                if m.sum() < 64:
+                    print(f"{name:>10} {x:6.2f}   (too short: window {t0:.1f}-{t1:.1f} s)")
+                    continue
+                s = wa.sea_state(t[m], eta[m], band)
+                th = wa.sea_state(t[m], sea.eta(x, t[m]), band)
+                z, zt = wa.zero_crossing(t[m], eta[m]), wa.zero_crossing(t[m], sea.eta(x, t[m]))
+                print(f"{name:>10} {x:6.2f} {t0:5.1f}-{t1:5.1f} {s['Hm0']:7.4f} {100 * (s['Hm0'] / th['Hm0'] - 1):+5.1f}% "
+                      f"{s['Tp']:6.3f} {100 * (s['Tp'] / th['Tp'] - 1):+5.1f}% {s['Tm01']:6.3f} "
+                      f"{100 * (s['Tm01'] / th['Tm01'] - 1):+5.1f}% {s['Tm02']:6.3f} {100 * (s['Tm02'] / th['Tm02'] - 1):+5.1f}% "
+                      f"{z.get('H1/3', 0):7.4f} {zt.get('H1/3', 0):7.4f} {z.get('Hmax', 0):7.4f} {zt.get('Hmax', 0):7.4f}")
+            pairs = sorted(((b[1] - a[1], a, b) for a, b in zip(series[:-1], series[1:])), key=lambda q: q[0])
+            if pairs:
+                _, a, b = pairs[0]
+                t0 = start + sea.ramptime + b[1] / cg_min
+                m = a[2] >= t0
+                n = min(m.sum(), (b[2] >= t0).sum())
+                r = wa.reflection(a[2][m][:n], a[3][m][:n], b[3][b[2] >= t0][:n], a[1], b[1], d, band=band) if n > 64 else None
+                if r:
+                    print(f"reflection (Goda & Suzuki, gauges x = {a[1]:g} and {b[1]:g} m, {r['band'][0]:.2f}-"
+                          f"{r['band'][1]:.2f} Hz): Kr = {r['Kr']:.3f}, incident Hm0 {r['Hm0_incident']:.4f} m, "
+                          f"reflected {r['Hm0_reflected']:.4f} m")
+        else:
+            print(f"focused group: A = {sea.crest} m at x = {fnum(p, 'xfocus')} m, t = {fnum(p, 'tfocus')} s; Tp = {sea.tp} s, "
+                  f"{sea.n} components; dp = {dp} m (A/dp = {sea.crest / dp:.1f}), {info['timing']['wall_s']:.0f} s wall")
+            print(f"{'gauge':>10} {'x (m)':>6} {'crest (m)':>9} {'theory':>7} {'err':>6} {'t (s)':>7} {'theory':>7}")
+            for name, x, t, eta in series:
+                th = sea.eta(x, t)
+                i, j = int(np.argmax(eta)), int(np.argmax(th))
+                print(f"{name:>10} {x:6.2f} {eta[i]:9.4f} {th[j]:7.4f} {100 * (eta[i] / th[j] - 1):+5.1f}% {t[i]:7.3f} {t[j]:7.3f}")
+    if args.plot and series:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, axes = plt.subplots(len(series), 1, figsize=(9, 1.8 * len(series)), sharex=True)
+        for ax, (name, x, t, eta) in zip(np.atleast_1d(axes), series):
+            ax.plot(t, eta, "b-", lw=1, label="Shoal")
+            ax.plot(t, theory[name](t), "k--", lw=0.8, label="linear theory" if kind != "solitary" else "Boussinesq")
+            ax.set_ylabel(f"η (m)\nx = {x:g} m")
+            ax.grid(alpha=0.3)
+            ax.legend(loc="upper left", fontsize=7)
+        np.atleast_1d(axes)[-1].set_xlabel("t (s)")
+        fig.suptitle(f"{info.get('name', 'run')}: {kind} wave, dp = {dp} m", fontsize=8)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=110)
         print("plot:", args.plot)

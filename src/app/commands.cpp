@@ -10,6 +10,7 @@
 
 #include "case/case_writer.hpp"
 #include "case/loader.hpp"
+#include "case/motion.hpp"
 #include "case/parameters.hpp"
 #include "output/atomic_file.hpp"
 #include "parallel/comm.hpp"
@@ -115,6 +116,7 @@ int check(const CommandLine& cl) {
               t.kernel.c_str(), t.viscosity.c_str(), t.diffusion.c_str(), t.shifting.c_str(), t.ale.c_str(),
               t.pressure.c_str(), t.cleaning.c_str());
   std::printf("backend     %s\n", sim.backend_name().c_str());
+  for (const auto& m : sim.spec().motions) std::printf("motion      %s\n", describe_motion(m).c_str());
   for (const auto& w : s.warnings) std::printf("%s\n", w.c_str());
   std::printf("memory      about %.1f MiB\n", sim.memory_estimate_bytes() / 1048576.0);
   const int outputs = int(std::floor(s.run.time_max / s.run.time_out + 1e-9)) + 1;

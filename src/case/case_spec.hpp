@@ -7,6 +7,8 @@
 
 #include "case/parameters.hpp"
 #include "shoal/physics/damping.hpp"
+#include "shoal/physics/solitary_wave.hpp"
+#include "shoal/physics/wave_spectrum.hpp"
 #include "shoal/physics/wavemaker.hpp"
 #include "shoal/core/vec.hpp"
 
@@ -56,11 +58,13 @@ struct MotionChain {
 
 // A prescribed rigid motion of a block of boundary particles (displacement from the initial position).
 struct MotionSpec {
-  enum class Kind { Piston, Sinusoidal, TimeSeries, Segments };
+  enum class Kind { Piston, Sinusoidal, TimeSeries, Segments, Spectral, Solitary };
   std::string name;
   SourceRef src;
   Kind kind = Kind::Piston;
   PistonWave piston;                 // Piston: regular waves along `direction`
+  SpectralWave spectral;             // Spectral: an irregular sea or a focused group, along `direction`
+  SolitaryWave solitary;             // Solitary: one solitary wave, along `direction`
   Vec3d direction{1, 0, 0};
   Vec3d amplitude;                   // Sinusoidal: x(t) = amplitude sin(2 pi frequency (t - start) + phase)
   double frequency = 0, phase = 0, start = 0;

@@ -59,6 +59,25 @@ struct Writer {
             << attr("depth", num(w.depth)) << attr("order", std::to_string(w.order)) << attr("phase", num(w.phase / kPi))
             << attr("start", num(w.start)) << attr("duration", num(w.duration)) << attr("ramp", num(w.ramp_periods))
             << attr("gain", num(w.gain)) << attr("direction", vec(m.direction)) << attr("gravity", num(w.gravity)) << "/>\n";
+      } else if (m.kind == MotionSpec::Kind::Spectral) {
+        const SpectralWave& w = m.spectral;
+        const bool focused = w.kind == SpectralWave::Kind::Focused;
+        out << "    <piston" << attr("name", m.name) << attr("wave", focused ? "focused" : "irregular")
+            << (focused ? attr("amplitude", num(w.crest)) : attr("height", num(w.hs))) << attr("period", num(w.tp))
+            << attr("depth", num(w.depth))
+            << attr("spectrum", w.spectrum == SpectralWave::Spectrum::Jonswap ? "jonswap" : "pierson-moskowitz");
+        if (w.spectrum == SpectralWave::Spectrum::Jonswap) out << attr("peakcoef", num(w.gamma));
+        out << attr("waves", std::to_string(w.components)) << attr("fmin", num(w.fmin)) << attr("fmax", num(w.fmax))
+            << attr("discretization", w.discretisation == SpectralWave::Discretisation::Regular ? "regular" : "random")
+            << attr("randomseed", std::to_string(w.seed));
+        if (focused) out << attr("xfocus", num(w.focus_x)) << attr("tfocus", num(w.focus_t));
+        out << attr("start", num(w.start)) << attr("duration", num(w.duration)) << attr("ramptime", num(w.ramp_time))
+            << attr("gain", num(w.gain)) << attr("direction", vec(m.direction)) << attr("gravity", num(w.gravity)) << "/>\n";
+      } else if (m.kind == MotionSpec::Kind::Solitary) {
+        const SolitaryWave& w = m.solitary;
+        out << "    <piston" << attr("name", m.name) << attr("wave", "solitary") << attr("height", num(w.height))
+            << attr("depth", num(w.depth)) << attr("start", num(w.start)) << attr("direction", vec(m.direction))
+            << attr("gravity", num(w.gravity)) << "/>\n";
       } else if (m.kind == MotionSpec::Kind::Sinusoidal) {
         out << "    <sinusoidal" << attr("name", m.name) << attr("amplitude", vec(m.amplitude))
             << attr("frequency", num(m.frequency)) << attr("phase", num(m.phase / kPi)) << attr("start", num(m.start)) << "/>\n";

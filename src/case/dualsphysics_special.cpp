@@ -104,45 +104,26 @@ std::map<int, MotionSpec> read_motions(const Xml& x, const XMLElement* motion, d
 
 namespace {
 
-void read_piston(const Xml& x, const XMLElement* e, const SpecialContext& c, std::map<int, MotionSpec>& motions) {
-  x.check_attributes(e, {"active"});
-  x.check_children(e, {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
-                       "waveperiod", "gainstroke", "phase", "ramp", "savemotion", "usefiledata", "awas_zsurf"});
-  for (const char* no : {"usefiledata", "awas_zsurf"})
-    if (const XMLElement* u = e->FirstChildElement(no))
-      x.unsupported(u, std::string("<") + no + "> (paddle motion from a file, active absorption: issue 37)");
-  if (const XMLElement* s = e->FirstChildElement("savemotion"))
-    x.note(s, "not written (Shoal's theory for the paddle is tools/waves.py against the gauges)");
+// What every DualSPHysics piston says: its mk (returned), name, start, duration, depth and direction.
+int read_paddle(const Xml& x, const XMLElement* e, MotionSpec& m, double& start, double& duration, double& depth) {
   const XMLElement* mkb = x.child(e, "mkbound");
   x.check_attributes(mkb, {"value"});
   const int mk = integer_attr(x, mkb, "value");
-  MotionSpec m;
-  m.kind = MotionSpec::Kind::Piston;
   m.name = "piston_mk" + std::to_string(mk);
   m.src = {x.file, e->GetLineNum()};
-  PistonWave& w = m.piston;
-  w.start = x.value_of(e, "start", 0, 1e6, 0);
-  w.duration = x.value_of(e, "duration", 0, 1e6, 0);
-  w.depth = x.value_of(e, "depth", 0, 1e4, 0);
-  if (!(w.depth > 0)) x.fail(e, "<depth value> is missing or zero", "the still-water depth at the paddle, m");
-  w.order = int(x.value_of(e, "waveorder", 1, 2, 1));
-  if (w.order != 1 && w.order != 2) x.fail(e->FirstChildElement("waveorder"), "waveorder must be 1 or 2");
-  w.height = x.value_of(e, "waveheight", 0, 100, 0);
-  w.period = x.value_of(e, "waveperiod", 0, 1e4, 0);
-  if (!(w.height > 0) || !(w.period > 0))
-    x.fail(e, "<waveheight> and <waveperiod> must be given and > 0", "the regular wave the paddle makes, m and s");
-  w.gain = x.value_of(e, "gainstroke", 0, 100, 1);
-  w.phase = x.value_of(e, "phase", -100, 100, 0) * kPi;  // in units of pi
-  w.ramp_periods = x.value_of(e, "ramp", 0, 1e4, 0);
-  w.gravity = c.gravity;
+  start = x.value_of(e, "start", 0, 1e6, 0);
+  duration = x.value_of(e, "duration", 0, 1e6, 0);
+  depth = x.value_of(e, "depth", 0, 1e4, 0);
+  if (!(depth > 0)) x.fail(e, "<depth value> is missing or zero", "the still-water depth at the paddle, m");
   if (const XMLElement* d = e->FirstChildElement("pistondir")) m.direction = x.xyz_or_zero(d);
   const double len = norm(m.direction);
   if (len == 0) x.fail(e->FirstChildElement("pistondir"), "the direction must not be zero");
   m.direction = m.direction * (1.0 / len);
-  w.derive();
-  if (w.ramp_periods > 0)
-    x.note(e, "the ramp over " + std::to_string(w.ramp_periods) + " periods is Shoal's smooth (quintic) ramp; "
-              "DualSPHysics' ramp is in its closed wave library and may differ in shape");
+  return mk;
+}
+
+// The paddle's motion replaces the placeholder <objreal> motion of its mk (which must stand still).
+void place_paddle(const Xml& x, const XMLElement* e, int mk, const MotionSpec& m, std::map<int, MotionSpec>& motions) {
   const auto old = motions.find(mk);
   if (old != motions.end()) {
     const auto& seg = old->second.segments;
@@ -155,6 +136,89 @@ void read_piston(const Xml& x, const XMLElement* e, const SpecialContext& c, std
              "give that <objreal> <mvnull> (as DualSPHysics does for a paddle) or move another mk");
   }
   motions[mk] = m;
+}
+
+void read_piston(const Xml& x, const XMLElement* e, const SpecialContext& c, std::map<int, MotionSpec>& motions) {
+  x.check_attributes(e, {"active"});
+  x.check_children(e, {"mkbound", "start", "duration", "depth", "pistondir", "waveorder", "waveheight",
+                       "waveperiod", "gainstroke", "phase", "ramp", "savemotion", "usefiledata", "awas_zsurf"});
+  for (const char* no : {"usefiledata", "awas_zsurf"})
+    if (const XMLElement* u = e->FirstChildElement(no))
+      x.unsupported(u, std::string("<") + no + "> (paddle motion from a file, active absorption: issue 37)");
+  if (const XMLElement* s = e->FirstChildElement("savemotion"))
+    x.note(s, "not written (Shoal's theory for the paddle is tools/waves.py against the gauges)");
+  MotionSpec m;
+  m.kind = MotionSpec::Kind::Piston;
+  PistonWave& w = m.piston;
+  const int mk = read_paddle(x, e, m, w.start, w.duration, w.depth);
+  w.order = int(x.value_of(e, "waveorder", 1, 2, 1));
+  if (w.order != 1 && w.order != 2) x.fail(e->FirstChildElement("waveorder"), "waveorder must be 1 or 2");
+  w.height = x.value_of(e, "waveheight", 0, 100, 0);
+  w.period = x.value_of(e, "waveperiod", 0, 1e4, 0);
+  if (!(w.height > 0) || !(w.period > 0))
+    x.fail(e, "<waveheight> and <waveperiod> must be given and > 0", "the regular wave the paddle makes, m and s");
+  w.gain = x.value_of(e, "gainstroke", 0, 100, 1);
+  w.phase = x.value_of(e, "phase", -100, 100, 0) * kPi;  // in units of pi
+  w.ramp_periods = x.value_of(e, "ramp", 0, 1e4, 0);
+  w.gravity = c.gravity;
+  w.derive();
+  if (w.ramp_periods > 0)
+    x.note(e, "the ramp over " + std::to_string(w.ramp_periods) + " periods is Shoal's smooth (quintic) ramp; "
+              "DualSPHysics' ramp is in its closed wave library and may differ in shape");
+  place_paddle(x, e, mk, m, motions);
+}
+
+// <piston_spectrum>: an irregular sea (include/shoal/physics/wave_spectrum.hpp). DualSPHysics' default
+// discretisation (`stretched`) and its `cosstretched` are formulas of its closed library: refused, as are
+// second order and a series that starts elsewhere than at its beginning (`serieini`).
+void read_piston_spectrum(const Xml& x, const XMLElement* e, const SpecialContext& c,
+                          std::map<int, MotionSpec>& motions) {
+  x.check_attributes(e, {"active"});
+  x.check_children(e, {"mkbound", "start", "duration", "depth", "pistondir", "spectrum", "discretization",
+                       "waveorder", "waveheight", "waveperiod", "gainstroke", "peakcoef", "waves", "randomseed",
+                       "serieini", "ramptime", "saveserie", "saveseriewaves", "calcserielength", "savemotion"});
+  for (const char* out : {"saveserie", "saveseriewaves", "calcserielength", "savemotion"})
+    if (const XMLElement* s = e->FirstChildElement(out))
+      x.note(s, "not written (tools/waves.py compares the gauges with the target sea)");
+  MotionSpec m;
+  m.kind = MotionSpec::Kind::Spectral;
+  SpectralWave& w = m.spectral;
+  const int mk = read_paddle(x, e, m, w.start, w.duration, w.depth);
+  const auto word = [&](const char* name, const char* fallback) {
+    const XMLElement* v = e->FirstChildElement(name);
+    if (!v) return std::string(fallback);
+    x.check_attributes(v, {"value", "comment"});
+    return x.text_of(v, "value");
+  };
+  const std::string spectrum = word("spectrum", "");
+  if (spectrum == "jonswap") w.spectrum = SpectralWave::Spectrum::Jonswap;
+  else if (spectrum == "pierson-moskowitz") w.spectrum = SpectralWave::Spectrum::PiersonMoskowitz;
+  else x.fail(e->FirstChildElement("spectrum") ? e->FirstChildElement("spectrum") : e,
+              "<spectrum value> must be jonswap or pierson-moskowitz", "got '" + spectrum + "'");
+  const std::string disc = word("discretization", "stretched");
+  if (disc == "regular") w.discretisation = SpectralWave::Discretisation::Regular;
+  else if (disc == "random") w.discretisation = SpectralWave::Discretisation::Random;
+  else x.unsupported(e->FirstChildElement("discretization") ? e->FirstChildElement("discretization") : e,
+                     "the discretisation '" + disc + "' (DualSPHysics' default; its formula is in its closed wave "
+                     "library): write <discretization value=\"regular\"/> or \"random\"");
+  if (x.value_of(e, "waveorder", 1, 2, 1) != 1)
+    x.unsupported(e->FirstChildElement("waveorder"), "second-order irregular waves (issue 37)");
+  if (const XMLElement* s = e->FirstChildElement("serieini"))
+    if (x.number_in(s, "value", 0, 1e7, 0) != 0)
+      x.unsupported(s, "a series started at serieini > 0 (Shoal's series starts at its beginning)");
+  w.hs = x.value_of(e, "waveheight", 0, 100, 0);
+  w.tp = x.value_of(e, "waveperiod", 0, 1e4, 0);
+  if (!(w.hs > 0) || !(w.tp > 0))
+    x.fail(e, "<waveheight> (Hs) and <waveperiod> (Tp) must be given and > 0", "the sea the paddle makes, m and s");
+  w.gamma = x.value_of(e, "peakcoef", 1, 20, 3.3);
+  w.components = int(x.value_of(e, "waves", 1, 100000, 50));
+  w.seed = std::uint64_t(x.value_of(e, "randomseed", 0, 2147483647, 1));
+  w.ramp_time = x.value_of(e, "ramptime", 0, 1e7, 0);
+  w.gain = x.value_of(e, "gainstroke", 0, 100, 1);
+  w.gravity = c.gravity;
+  w.derive();
+  x.note(e, "the band is Shoal's default 0.5-3 fp (DualSPHysics' is in its closed wave library), Hm0 = Hs over it");
+  place_paddle(x, e, mk, m, motions);
 }
 
 void read_damping(const Xml& x, const XMLElement* e, std::vector<DampingZone>& zones) {
@@ -295,8 +359,10 @@ void read_special(const Xml& x, const XMLElement* special, const SpecialContext&
       for (auto* p = e->FirstChildElement(); p; p = p->NextSiblingElement()) {
         if (switched_off(p) || x.inactive(p)) continue;
         if (std::string(p->Name()) == "piston") read_piston(x, p, c, motions);
+        else if (std::string(p->Name()) == "piston_spectrum") read_piston_spectrum(x, p, c, motions);
         else x.unsupported(p, "the wave paddle <" + std::string(p->Name()) + "> (regular waves from a <piston> "
-                              "are read; flaps, spectra and focused waves are issue 37)");
+                              "and irregular ones from a <piston_spectrum> are read; flaps and focused waves are "
+                              "issue 37)");
       }
     } else if (n == "damping") {
       read_damping(x, e, spec.damping);

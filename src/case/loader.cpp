@@ -147,25 +147,7 @@ struct Reader {
       m.src = {file, c->GetLineNum()};
       const std::string kind = c->Name();
       if (kind == "piston") {
-        check_attributes(c, {"name", "height", "period", "depth", "order", "phase", "start", "duration", "ramp",
-                             "gain", "direction", "gravity", "comment"});
-        m.kind = MotionSpec::Kind::Piston;
-        PistonWave& w = m.piston;
-        w.height = number(c, "height", 0, 1e-6, 100, true);
-        w.period = number(c, "period", 0, 1e-3, 1e4, true);
-        w.depth = number(c, "depth", 0, 1e-4, 1e4, true);
-        w.order = integer(c, "order", 2, 1, 2);
-        w.phase = number(c, "phase", 0, -100, 100) * kPi;  // given in units of pi
-        w.start = number(c, "start", 0, 0, 1e7);
-        w.duration = number(c, "duration", 0, 0, 1e7);
-        w.ramp_periods = number(c, "ramp", 0, 0, 1e4);
-        w.gain = number(c, "gain", 1, 0, 100);
-        w.gravity = number(c, "gravity", 9.81, 0.01, 1e3);
-        if (c->Attribute("direction")) m.direction = point(c, "direction");
-        const double len = norm(m.direction);
-        if (len == 0) fail(c, "attribute 'direction' must not be zero");
-        m.direction = m.direction * (1.0 / len);
-        w.derive();
+        read_piston(c, m);
       } else if (kind == "sinusoidal") {
         check_attributes(c, {"name", "amplitude", "frequency", "phase", "start", "comment"});
         m.kind = MotionSpec::Kind::Sinusoidal;
@@ -182,6 +164,102 @@ struct Reader {
       }
       motions.push_back(m);
     }
+  }
+
+  // <piston wave="regular|irregular|focused|solitary" ...>: the paddle's motion along `direction`
+  // (include/shoal/physics/wavemaker.hpp, wave_spectrum.hpp, solitary_wave.hpp; docs/xml-reference.md).
+  void read_piston(const XMLElement* c, MotionSpec& m) const {
+    const std::string wave = c->Attribute("wave") ? c->Attribute("wave") : "regular";
+    std::vector<std::string> attrs = {"name", "wave", "depth", "start", "direction", "gravity", "comment"};
+    const std::vector<std::string> spectral = {"height", "period", "spectrum", "peakcoef", "waves", "fmin", "fmax",
+                                               "randomseed", "discretization", "ramptime", "duration", "gain", "order"};
+    if (wave == "regular") attrs.insert(attrs.end(), {"height", "period", "order", "phase", "duration", "ramp", "gain"});
+    else if (wave == "irregular") attrs.insert(attrs.end(), spectral.begin(), spectral.end());
+    else if (wave == "focused") {
+      attrs.insert(attrs.end(), spectral.begin(), spectral.end());
+      attrs.insert(attrs.end(), {"amplitude", "xfocus", "tfocus"});
+      attrs.erase(std::find(attrs.begin(), attrs.end(), "height"));
+    } else if (wave == "solitary") attrs.push_back("height");
+    else fail(c, "attribute 'wave': '" + wave + "' is not a wave this piston makes", "regular, irregular, focused or solitary");
+    check_attributes(c, attrs);
+    const double depth = number(c, "depth", 0, 1e-4, 1e4, true), start = number(c, "start", 0, 0, 1e7);
+    const double gravity = number(c, "gravity", 9.81, 0.01, 1e3);
+    if (c->Attribute("direction")) m.direction = point(c, "direction");
+    const double len = norm(m.direction);
+    if (len == 0) fail(c, "attribute 'direction' must not be zero");
+    m.direction = m.direction * (1.0 / len);
+    if (wave == "regular") {
+      m.kind = MotionSpec::Kind::Piston;
+      PistonWave& w = m.piston;
+      w.height = number(c, "height", 0, 1e-6, 100, true);
+      w.period = number(c, "period", 0, 1e-3, 1e4, true);
+      w.depth = depth;
+      w.order = integer(c, "order", 2, 1, 2);
+      w.phase = number(c, "phase", 0, -100, 100) * kPi;  // given in units of pi
+      w.start = start;
+      w.duration = number(c, "duration", 0, 0, 1e7);
+      w.ramp_periods = number(c, "ramp", 0, 0, 1e4);
+      w.gain = number(c, "gain", 1, 0, 100);
+      w.gravity = gravity;
+      w.derive();
+    } else if (wave == "solitary") {
+      m.kind = MotionSpec::Kind::Solitary;
+      SolitaryWave& w = m.solitary;
+      w.height = number(c, "height", 0, 1e-6, 100, true);
+      if (w.height > 0.6 * depth)
+        fail(c, "a solitary wave of H/d = " + std::to_string(w.height / depth) + " breaks or is beyond Goring's method",
+             "H/d up to 0.6");
+      w.depth = depth;
+      w.start = start;
+      w.gravity = gravity;
+      w.derive();
+    } else {
+      m.kind = MotionSpec::Kind::Spectral;
+      read_spectral(c, wave == "focused", depth, start, gravity, m.spectral);
+    }
+  }
+
+  void read_spectral(const XMLElement* c, bool focused, double depth, double start, double gravity, SpectralWave& w) const {
+    w.kind = focused ? SpectralWave::Kind::Focused : SpectralWave::Kind::Irregular;
+    if (focused) w.crest = number(c, "amplitude", 0, 1e-6, 100, true);
+    else w.hs = number(c, "height", 0, 1e-6, 100, true);
+    w.tp = number(c, "period", 0, 1e-3, 1e4, true);
+    const std::string spectrum = c->Attribute("spectrum") ? c->Attribute("spectrum") : "jonswap";
+    if (spectrum == "jonswap") w.spectrum = SpectralWave::Spectrum::Jonswap;
+    else if (spectrum == "pierson-moskowitz") w.spectrum = SpectralWave::Spectrum::PiersonMoskowitz;
+    else fail(c, "attribute 'spectrum': '" + spectrum + "' is not a spectrum Shoal knows", "jonswap or pierson-moskowitz");
+    if (c->Attribute("peakcoef") && w.spectrum != SpectralWave::Spectrum::Jonswap)
+      fail(c, "attribute 'peakcoef' is JONSWAP's", "drop it, or write spectrum=\"jonswap\"");
+    w.gamma = number(c, "peakcoef", 3.3, 1, 20);
+    w.components = integer(c, "waves", 128, 1, 100000);
+    w.fmin = number(c, "fmin", 0.5 / w.tp, 1e-6, 1e4);
+    w.fmax = number(c, "fmax", 3 / w.tp, 1e-6, 1e4);
+    if (w.fmax <= w.fmin) fail(c, "attribute 'fmax' must be above 'fmin'", "the band of frequencies made, Hz");
+    if (1 / w.tp < w.fmin || 1 / w.tp > w.fmax)
+      fail(c, "the peak frequency 1/period lies outside the band [fmin, fmax]", "widen the band");
+    const std::string disc = c->Attribute("discretization") ? c->Attribute("discretization") : "regular";
+    if (disc == "regular") w.discretisation = SpectralWave::Discretisation::Regular;
+    else if (disc == "random") w.discretisation = SpectralWave::Discretisation::Random;
+    else fail(c, "attribute 'discretization': '" + disc + "' is not one Shoal makes",
+              "regular (equal bins, bin centres) or random (a random frequency in each bin)");
+    w.seed = std::uint64_t(integer(c, "randomseed", 1, 0, 2147483647));
+    if (integer(c, "order", 1, 1, 2) == 2)
+      fail(c, "second-order generation of irregular and focused waves is not implemented yet", "order=\"1\"");
+    w.ramp_time = number(c, "ramptime", 0, 0, 1e7);
+    w.duration = number(c, "duration", 0, 0, 1e7);
+    if (w.duration > 0 && w.duration < 2 * w.ramp_time)
+      fail(c, "attribute 'duration' is shorter than the two ramps (2 ramptime)", "lengthen it or shorten ramptime");
+    w.gain = number(c, "gain", 1, 0, 100);
+    if (focused) {
+      w.focus_x = number(c, "xfocus", 0, 0, 1e6, true);
+      w.focus_t = number(c, "tfocus", 0, 0, 1e7, true);
+      if (w.focus_t <= start + w.ramp_time)
+        fail(c, "attribute 'tfocus' must come after start + ramptime", "the group must be made before it focuses");
+    }
+    w.depth = depth;
+    w.start = start;
+    w.gravity = gravity;
+    w.derive();
   }
 
   // A chain of movements (a DualSPHysics <motion>, as `shoal convert` writes it): <chain name first start

@@ -19,6 +19,15 @@ BodyState evaluate_motion(const MotionSpec& m, double t) {
       s.velocity = m.direction * v;
       break;
     }
+    case MotionSpec::Kind::Spectral:
+    case MotionSpec::Kind::Solitary: {
+      double x = 0, v = 0;
+      if (m.kind == MotionSpec::Kind::Spectral) m.spectral.motion(t, x, v);
+      else m.solitary.motion(t, x, v);
+      s.displacement = m.direction * x;
+      s.velocity = m.direction * v;
+      break;
+    }
     case MotionSpec::Kind::Sinusoidal: {
       if (t <= m.start) break;
       const double w = 2 * kPi * m.frequency, th = w * (t - m.start) + m.phase;
@@ -99,6 +108,47 @@ std::vector<MotionSegment> expand_chain(const MotionChain& chain, double time_ma
   return out;
 }
 
+std::string describe_motion(const MotionSpec& m) {
+  char buf[400];
+  switch (m.kind) {
+    case MotionSpec::Kind::Piston: {
+      const PistonWave& w = m.piston;
+      std::snprintf(buf, sizeof buf, "piston, regular waves H %g m, T %g s, d %g m (L %.4g m), order %d, stroke %.4g m",
+                    w.height, w.period, w.depth, w.wavelength(), w.order, w.stroke);
+      break;
+    }
+    case MotionSpec::Kind::Spectral: {
+      const SpectralWave& w = m.spectral;
+      const char* spec = w.spectrum == SpectralWave::Spectrum::Jonswap ? "JONSWAP" : "Pierson-Moskowitz";
+      char repeats[64] = "";
+      if (w.discretisation == SpectralWave::Discretisation::Regular)
+        std::snprintf(repeats, sizeof repeats, ", repeats after %.4g s", w.repeat_period());
+      if (w.kind == SpectralWave::Kind::Irregular)
+        std::snprintf(buf, sizeof buf,
+                      "piston, irregular sea (%s) Hs %g m, Tp %g s, %d components %.4g-%.4g Hz (%s, seed %llu%s), d %g m",
+                      spec, w.hs, w.tp, w.components, w.comp.front().frequency, w.comp.back().frequency,
+                      w.discretisation == SpectralWave::Discretisation::Regular ? "regular" : "random",
+                      static_cast<unsigned long long>(w.seed), repeats, w.depth);
+      else
+        std::snprintf(buf, sizeof buf, "piston, focused group (%s) A %g m at x %g m, t %g s, Tp %g s, %d components, d %g m",
+                      spec, w.crest, w.focus_x, w.focus_t, w.tp, w.components, w.depth);
+      break;
+    }
+    case MotionSpec::Kind::Solitary: {
+      const SolitaryWave& w = m.solitary;
+      std::snprintf(buf, sizeof buf, "piston, solitary wave H %g m, d %g m, c %.4g m/s, stroke %.4g m, crest leaves at %.4g s",
+                    w.height, w.depth, w.celerity, w.stroke(), w.crest_time);
+      break;
+    }
+    case MotionSpec::Kind::Sinusoidal: std::snprintf(buf, sizeof buf, "sinusoidal, %g Hz", m.frequency); break;
+    case MotionSpec::Kind::TimeSeries:
+      std::snprintf(buf, sizeof buf, "time series of %zu rows, %g-%g s", m.times.size(), m.times.front(), m.times.back());
+      break;
+    case MotionSpec::Kind::Segments: std::snprintf(buf, sizeof buf, "chain of %zu pieces", m.segments.size()); break;
+  }
+  return m.name + ": " + buf;
+}
+
 std::vector<std::string> motion_warnings(const MotionSpec& m) {
   std::vector<std::string> w;
   if (m.kind == MotionSpec::Kind::Piston && m.piston.order >= 2 && !m.piston.within_madsen_limit()) {
@@ -107,6 +157,16 @@ std::vector<std::string> motion_warnings(const MotionSpec& m) {
                   "warning: %s:%d: <piston name=\"%s\">: H L^2/d^3 = %.1f is beyond Madsen's second-order limit "
                   "8 pi^2/3 = %.1f; the second-order correction is unreliable", m.src.file.c_str(), m.src.line,
                   m.name.c_str(), m.piston.ursell(), 8 * kPi * kPi / 3);
+    w.push_back(buf);
+  }
+  if (m.kind == MotionSpec::Kind::Spectral && m.spectral.kind == SpectralWave::Kind::Focused &&
+      m.spectral.discretisation == SpectralWave::Discretisation::Regular &&
+      m.spectral.repeat_period() < m.spectral.focus_t - m.spectral.start) {
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "warning: %s:%d: <piston name=\"%s\">: the group repeats every %.4g s, so it also focuses %.4g s "
+                  "before tfocus; use more components (waves) or a narrower band", m.src.file.c_str(), m.src.line,
+                  m.name.c_str(), m.spectral.repeat_period(), m.spectral.repeat_period());
     w.push_back(buf);
   }
   return w;

@@ -18,6 +18,8 @@ BodyState evaluate_motion(const MotionSpec& m, double t);
 // `file` and the movement's line for an id that is not there or a loop of over 1e6 pieces.
 std::vector<MotionSegment> expand_chain(const MotionChain& chain, double time_max, const std::string& file,
                                         int line);
+// One line saying what the motion is (for shoal check), starting with its name.
+std::string describe_motion(const MotionSpec& m);
 // Warnings about a motion (e.g. outside Madsen's validity limit); empty if none.
 std::vector<std::string> motion_warnings(const MotionSpec& m);
 

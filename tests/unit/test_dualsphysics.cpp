@@ -386,6 +386,35 @@ TEST(DualSphysics, MotionsPaddlesDampingAndGaugesRefuseWhatTheyDoNotRead) {
   EXPECT_TRUE(p.damping.empty());
 }
 
+// <piston_spectrum> (DualSPHysics' irregular-wave paddle, _FmtXML_WavePaddles.xml): its keys become Shoal's
+// irregular sea; what comes from DualSPHysics' closed library (the stretched discretisations), second order and a
+// series started inside (serieini) are refused with the element's line.
+TEST(DualSphysics, PistonSpectrumIsAnIrregularSea) {
+  const std::string still = "<objreal ref=\"1\"><begin mov=\"1\"/><mvnull id=\"1\"/></objreal>";
+  const auto paddle = [](const std::string& extra) {
+    return "<wavepaddles><piston_spectrum><mkbound value=\"1\"/><depth value=\"0.5\"/><spectrum value=\"jonswap\"/>"
+           "<waveheight value=\"0.05\"/><waveperiod value=\"1.5\"/><peakcoef value=\"2\"/><waves value=\"40\"/>"
+           "<randomseed value=\"9\"/><ramptime value=\"1\"/>" + extra + "</piston_spectrum></wavepaddles>";
+  };
+  const CaseSpec p = load_case_from_string(moving_case(still, paddle("<discretization value=\"random\"/>")), "dsph.xml");
+  ASSERT_EQ(p.motions.size(), 1u);
+  ASSERT_EQ(p.motions[0].kind, MotionSpec::Kind::Spectral);
+  const SpectralWave& w = p.motions[0].spectral;
+  EXPECT_EQ(w.discretisation, SpectralWave::Discretisation::Random);
+  EXPECT_EQ(w.gamma, 2.0);
+  EXPECT_EQ(w.components, 40);
+  EXPECT_EQ(w.seed, 9u);
+  EXPECT_NEAR(w.hm0(), 0.05, 1e-12);
+  EXPECT_EQ(w.ramp_time, 1.0);
+  for (const auto& [extra, words] : std::vector<std::pair<std::string, std::string>>{
+           {"", "the discretisation 'stretched'"},
+           {"<discretization value=\"regular\"/><waveorder value=\"2\"/>", "second-order irregular waves"},
+           {"<discretization value=\"regular\"/><serieini value=\"560\" autofit=\"true\"/>", "serieini"}}) {
+    const std::string e = error_of(moving_case(still, paddle(extra)));
+    EXPECT_NE(e.find(words), std::string::npos) << "expected '" << words << "' in: " << e;
+  }
+}
+
 // DualSPHysics' <swl> on a line that is not vertical (CaseDambreakVal2D's Swl_z003 runs along the floor): the
 // point where the water ends along it. On the small tank's square block (fluid x, z = 0.05 ... 0.5) the front
 // found along z = 0.2 stands as far beyond the last column as the surface found on a vertical line at x = 0.25

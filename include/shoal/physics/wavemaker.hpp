@@ -21,6 +21,16 @@
 
 namespace shoal {
 
+// The ramp r(s / length) of the header (s: time since the start; r = 1 for length <= 0) and dr/ds.
+SHOAL_HD inline void smooth_ramp(double s, double length, double& r, double& dr) {
+  if (length <= 0) { r = 1; dr = 0; return; }
+  const double tau = s / length;
+  if (tau <= 0) { r = 0; dr = 0; return; }
+  if (tau >= 1) { r = 1; dr = 0; return; }
+  r = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
+  dr = 30 * tau * tau * (1 - tau) * (1 - tau) / length;
+}
+
 struct PistonWave {
   double height = 0, period = 1, depth = 1, phase = 0, start = 0, duration = 0, ramp_periods = 0, gain = 1;
   int order = 2;
@@ -57,15 +67,7 @@ struct PistonWave {
 
 
   // Ramp factor and its time derivative.
-  SHOAL_HD void ramp(double t, double& r, double& dr) const {
-    const double tr = ramp_periods * period;
-    if (tr <= 0) { r = 1; dr = 0; return; }
-    const double tau = (t - start) / tr;
-    if (tau <= 0) { r = 0; dr = 0; return; }
-    if (tau >= 1) { r = 1; dr = 0; return; }
-    r = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
-    dr = 30 * tau * tau * (1 - tau) * (1 - tau) / tr;
-  }
+  SHOAL_HD void ramp(double t, double& r, double& dr) const { smooth_ramp(t - start, ramp_periods * period, r, dr); }
 
   // Paddle displacement (m, along the piston direction) and velocity (m/s) at time t. Before `start` the
   // paddle rests at 0; after start + duration (duration > 0) it rests where it stopped.

@@ -1,0 +1,147 @@
+// The piston's irregular and solitary waves in the flume (issue 37). CI-sized here (label `regression`), the
+// validation resolutions in test_regression_wave_generation_slow (label `slow`, SHOAL_SLOW_TEST; the GPU machine
+// runs it with SHOAL_TEST_BACKEND=cuda).
+//  1. Solitary wave, cases/SolitaryWave.xml (H = 0.06 m, d = 0.3 m): against the Boussinesq/Rayleigh solitary
+//     wave eta = H sech^2(kappa (x - c t)), c = sqrt(g (d + H)) (include/shoal/physics/solitary_wave.hpp):
+//     - the crest height at x = 1.5, 3 and 4.5 m (the last 10 depths past the first) within 5 % of H. Why 5 %:
+//       the wave-height bound issue 37 sets for the other waves; dissipation and the kernel-sum surface of the
+//       gauge take a few percent at a few particles per H (measured at H/dp 3: +1.7, -0.4, -2.0 %);
+//     - the celerity between x = 1.5 and 4.5 m within 2 % of c. Why 2 %: the solitary-wave theories differ by
+//       about 0.5 % at H/d = 0.2 (KdV's sqrt(g d)(1 + H/(2d)) against Rayleigh's sqrt(g (d + H))) and the crest
+//       time is sampled every 5 ms (0.3 % of the 1.6-s passage); measured -0.3 % at H/dp 3;
+//     - the crest's arrival at x = 1.5 m within 0.05 s of the theory's (Goring's paddle launches it at a known
+//       time; 0.05 s is 2.5 % of its travel from the paddle); measured -0.018 s at H/dp 3.
+//     CI: dp 0.02 (H/dp 3), 4.4 s. Slow: dp 0.006 (H/dp 10, the case's default).
+//  2. Irregular sea, cases/IrregularWaves.xml (JONSWAP Hs = 0.1 m, Tp = 2 s, 32 components, seed 37):
+//     - slow, dp 0.01 (Hs/dp 10): over one repetition of the sea (25.6 s, from t = 5.8 s, when the slowest
+//       component has reached the gauge) at x = 2 m, Hm0 over the band within 5 % of Hs and Tp within 5 % of
+//       2 s (issue 37's bounds; one repetition is an exact sample of the target, so the estimate itself carries no
+//       sampling error);
+//     - CI, dp 0.04, 3 s: every gauge equals tests/reference/IrregularWaves/<gauge>.csv to 1e-3 m (as the
+//       PistonWaves references: zero on one machine, libm differences between machines). The seeded phases make
+//       the sea deterministic, so any change in the paddle's signal or the physics shows. Regenerate (say why in
+//       the commit) in a build with SHOAL_NATIVE=OFF: SHOAL_REGENERATE_REFERENCE=1 build/tests/test_regression_wave_generation
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "case/loader.hpp"
+#include "solver/simulation.hpp"
+#include "support/csv.hpp"
+#include "support/wave_records.hpp"
+
+namespace shoal {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::gauge_record;
+
+RunSummary run_case(const std::string& name, std::vector<std::pair<std::string, std::string>> set, const fs::path& dir) {
+  if (const char* backend = std::getenv("SHOAL_TEST_BACKEND")) set.push_back({"backend", backend});
+  fs::remove_all(dir);
+  Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/" + name + ".xml", set));
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.quiet = true;
+  return sim.run(opt);
+}
+
+fs::path temp_dir(const std::string& what) {
+  return fs::temp_directory_path() / ("shoal_" + what + "_" + std::to_string(::getpid()));
+}
+
+TEST(WaveRuns, SolitaryWaveKeepsItsHeightAndCelerity) {
+#ifdef SHOAL_SLOW_TEST
+  const std::vector<std::pair<std::string, std::string>> set = {{"TimeOut", "10"}};
+#else
+  const std::vector<std::pair<std::string, std::string>> set = {{"dp", "0.02"}, {"TimeMax", "4.4"}, {"TimeOut", "10"}};
+#endif
+  const fs::path dir = temp_dir("solitary");
+  const RunSummary s = run_case("SolitaryWave", set, dir);
+  ASSERT_EQ(s.status, "finished") << s.message;
+  EXPECT_EQ(s.fluid_final, s.fluid_initial);
+  SolitaryWave w;
+  w.height = 0.06; w.depth = 0.3; w.start = 0.2;
+  w.derive();
+  const double offset = w.height / (w.kappa * w.depth) * std::tanh(w.theta0);  // the paddle's mean position
+  double t_first = 0, t_last = 0;
+  for (double x : {1.5, 3.0, 4.5}) {
+    char name[32];
+    std::snprintf(name, sizeof name, "eta_x%g.csv", x);
+    const auto crest = testing::highest_crest(gauge_record(dir / "gauges" / name));
+    std::printf("x = %g m: crest %.4f m (%+.1f %% of H) at %.3f s (theory %.3f s)\n", x, crest.height,
+                100 * (crest.height / w.height - 1), crest.time, w.crest_time + (x - offset) / w.celerity);
+    EXPECT_NEAR(crest.height, w.height, 0.05 * w.height) << "x = " << x;
+    if (x == 1.5) {
+      t_first = crest.time;
+      EXPECT_NEAR(crest.time, w.crest_time + (x - offset) / w.celerity, 0.05);
+    }
+    t_last = crest.time;
+  }
+  const double c = 3.0 / (t_last - t_first);
+  std::printf("celerity %.4f m/s (%+.2f %% of sqrt(g (d + H)) = %.4f)\n", c, 100 * (c / w.celerity - 1), w.celerity);
+  EXPECT_NEAR(c, w.celerity, 0.02 * w.celerity);
+  fs::remove_all(dir);
+}
+
+#ifdef SHOAL_SLOW_TEST
+TEST(WaveRuns, IrregularSeaHasTheTargetHm0AndTp) {
+  const fs::path dir = temp_dir("irregular");
+  const RunSummary s = run_case("IrregularWaves", {{"dp", "0.01"}, {"TimeOut", "40"}}, dir);
+  ASSERT_EQ(s.status, "finished") << s.message;
+  EXPECT_EQ(s.fluid_final, s.fluid_initial);
+  const double t0 = 5.8, t1 = t0 + 25.6;
+  const auto r = gauge_record(dir / "gauges" / "eta_x2.csv", t0, t1 - 1e-9);
+  ASSERT_GT(r.t.size(), 1200u);
+  const auto sea = testing::sea_state(r, 0.25, 1.5);
+  std::printf("x = 2 m, t = %.1f..%.1f s: Hm0 %.4f m (%+.1f %% of 0.1), Tp %.3f s (%+.1f %% of 2), Tm01 %.3f s\n", t0,
+              t1, sea.hm0, 100 * (sea.hm0 / 0.1 - 1), sea.tp, 100 * (sea.tp / 2 - 1), sea.tm01);
+  EXPECT_NEAR(sea.hm0, 0.1, 0.05 * 0.1);
+  EXPECT_NEAR(sea.tp, 2.0, 0.05 * 2.0);
+  fs::remove_all(dir);
+}
+#else
+TEST(WaveRuns, IrregularSeaGaugesEqualTheReferenceFiles) {
+  const fs::path dir = temp_dir("irregular");
+  const RunSummary s = run_case("IrregularWaves", {{"dp", "0.04"}, {"TimeMax", "3"}, {"TimeOut", "10"}}, dir);
+  ASSERT_EQ(s.status, "finished") << s.message;
+#ifdef SHOAL_NATIVE_BUILD
+  GTEST_SKIP() << "built with -DSHOAL_NATIVE=ON: the reference gauges are of the portable build";
+#endif
+  const fs::path ref = fs::path(SHOAL_SOURCE_DIR) / "tests" / "reference" / "IrregularWaves";
+  const bool regenerate = std::getenv("SHOAL_REGENERATE_REFERENCE") != nullptr;
+  int compared = 0;
+  double moved = 0;  // the largest elevation the references show: the comparison means something
+  for (const auto& entry : fs::directory_iterator(dir / "gauges")) {
+    const fs::path mine = entry.path(), theirs = ref / entry.path().filename();
+    if (regenerate) {
+      fs::create_directories(ref);
+      fs::copy_file(mine, theirs, fs::copy_options::overwrite_existing);
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(theirs)) << theirs << " missing: regenerate (see the header of this test)";
+    std::string h1, h2;
+    const auto a = testing::read_csv(mine, &h1), b = testing::read_csv(theirs, &h2);
+    EXPECT_EQ(h1, h2);
+    ASSERT_EQ(a.size(), b.size()) << mine;
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      for (std::size_t j = 1; j < a[i].size() && j < b[i].size(); ++j) {
+        if (std::isfinite(b[i][j])) worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
+        moved = std::max(moved, std::abs(b[i][j] - b[0][j]));
+      }
+    EXPECT_LE(worst, 1e-3) << mine.filename() << ": largest difference " << worst;
+    ++compared;
+  }
+  if (regenerate) GTEST_SKIP() << "references regenerated in " << ref;
+  EXPECT_EQ(compared, 4);
+  EXPECT_GT(moved, 0.01) << "the reference gauges show no wave";  // 24 mm at x = 2 m by t = 3 s
+  fs::remove_all(dir);
+}
+#endif
+
+}  // namespace
+}  // namespace shoal
