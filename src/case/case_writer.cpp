@@ -67,7 +67,7 @@ struct Writer {
             << attr("depth", num(w.depth))
             << attr("spectrum", w.spectrum == SpectralWave::Spectrum::Jonswap ? "jonswap" : "pierson-moskowitz");
         if (w.spectrum == SpectralWave::Spectrum::Jonswap) out << attr("peakcoef", num(w.gamma));
-        out << attr("waves", std::to_string(w.components)) << attr("fmin", num(w.fmin)) << attr("fmax", num(w.fmax))
+        out << attr("waves", std::to_string(w.components)) << attr("fmin", num(w.band_min())) << attr("fmax", num(w.band_max()))
             << attr("discretization", w.discretisation == SpectralWave::Discretisation::Regular ? "regular" : "random")
             << attr("randomseed", std::to_string(w.seed));
         if (focused) out << attr("xfocus", num(w.focus_x)) << attr("tfocus", num(w.focus_t));

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "case/case_writer.hpp"
@@ -77,6 +79,31 @@ TEST(Convert, PistonWavesReadsBackAsTheSameCase) {
   // and at another dp: the drawing, not its particles, is what was written
   const CaseSpec c = load_case(std::string(SHOAL_SOURCE_DIR) + "/tests/data/PistonWaves_Def.xml", {{"dp", "0.05"}});
   expect_same_case(c, converted(c));
+}
+
+// The same flume with an irregular-wave paddle (<piston_spectrum>, random bins): the sea reads back bitwise.
+TEST(Convert, PistonSpectrumReadsBackAsTheSameSea) {
+  std::ifstream in(std::string(SHOAL_SOURCE_DIR) + "/tests/data/PistonWaves_Def.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto from = xml.find("<piston>"), to = xml.find("</piston>") + 9;
+  ASSERT_NE(from, std::string::npos);
+  xml.replace(from, to - from,
+              "<piston_spectrum><mkbound value=\"10\"/><depth value=\"0.66\"/><spectrum value=\"jonswap\"/>"
+              "<discretization value=\"random\"/><waveheight value=\"0.1\"/><waveperiod value=\"2\"/>"
+              "<peakcoef value=\"2.5\"/><waves value=\"24\"/><randomseed value=\"5\"/><ramptime value=\"2\"/>"
+              "<duration value=\"20\"/></piston_spectrum>");
+  const CaseSpec d = load_case_from_string(xml, "spectrum_Def.xml", {{"dp", "0.05"}});
+  ASSERT_EQ(d.motions[0].kind, MotionSpec::Kind::Spectral);
+  const CaseSpec c = converted(d);
+  expect_same_case(d, c);
+  const SpectralWave &a = d.motions[0].spectral, &b = c.motions[0].spectral;
+  ASSERT_EQ(a.comp.size(), b.comp.size());
+  for (std::size_t i = 0; i < a.comp.size(); ++i) {
+    EXPECT_EQ(a.comp[i].frequency, b.comp[i].frequency) << i;
+    EXPECT_EQ(a.comp[i].amplitude, b.comp[i].amplitude) << i;
+    EXPECT_EQ(a.comp[i].phase, b.comp[i].phase) << i;
+  }
+  EXPECT_EQ(a.duration, b.duration);
 }
 
 TEST(Convert, DualSphysicsExampleReadsBackAsTheSameCase) {

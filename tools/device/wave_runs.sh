@@ -1,7 +1,9 @@
 #!/bin/bash
-# On the GPU machine: the wave cases of issue 37 at their validation resolutions, side by side on the card, then
-# (in what is left of DEADLINE) the racecheck step of tools/device/sanitize_cuda.sh. Gauges, run.json and logs
-# go to $OUT/<run>/; particle frames stay behind (TimeOut is set past TimeMax).
+# On the GPU machine: the wave cases of issue 37 at their validation resolutions, side by side on the card.
+# Gauges, run.json and logs come back packed in $OUT/wave_runs.tgz (the device tool brings back only a few files
+# a call); particle frames stay behind (TimeOut is set past TimeMax). Runs cut by DEADLINE are stopped with
+# SIGTERM and keep what they wrote. Do not run compute-sanitizer beside it: on 2026-12-22 a racecheck beside
+# these runs slowed them to 144 steps/s (1.6e7 particle-steps/s), a tenth of the card's speed.
 # usage: DEADLINE=S tools/device/wave_runs.sh [RUN...]   RUN: irregular, focused, solitary (default: all three)
 set -u
 start=$SECONDS
@@ -12,9 +14,9 @@ cmake=cmake; [[ -x .venv/bin/cmake ]] && cmake=.venv/bin/cmake
 xml=(-Dtinyxml2_DIR="$(realpath .carry/tinyxml2)/lib/x86_64-linux-gnu/cmake/tinyxml2")
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
 "$cmake" -S . -B build-gpu -DCMAKE_BUILD_TYPE=Release -DSHOAL_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES=90 \
-  -DCMAKE_CUDA_FLAGS=-lineinfo -DSHOAL_MPI=OFF -DSHOAL_BUILD_BENCH=OFF "${xml[@]}" > "$out/configure.log" 2>&1 ||
+  -DSHOAL_MPI=OFF -DSHOAL_BUILD_BENCH=OFF "${xml[@]}" > "$out/configure.log" 2>&1 ||
   { tail -30 "$out/configure.log"; exit 1; }
-"$cmake" --build build-gpu -j "$(nproc)" --target shoal test_cuda_backend > "$out/build.log" 2>&1 ||
+"$cmake" --build build-gpu -j "$(nproc)" --target shoal > "$out/build.log" 2>&1 ||
   { grep -m20 -B2 -A8 error "$out/build.log"; exit 1; }
 echo "wave_runs: built in $((SECONDS - start)) s"
 runs=("$@"); [[ ${#runs[@]} -gt 0 ]] || runs=(irregular focused solitary)
@@ -30,14 +32,11 @@ for r in "${runs[@]}"; do
     > "$out/$r.log" 2>&1 &
   pids+=($!)
 done
-left=$((deadline - (SECONDS - start) - 40))
-if [[ $left -gt 60 ]]; then
-  OUT=$out FILTER=${FILTER:-'CellList|DamBreak|OtherTerms|Periodic|TwentyMetres|GaugeSums|Restart'} TEST_TIMEOUT=100 \
-    timeout "$left" tools/device/sanitize_cuda.sh racecheck
-fi
 wait "${pids[@]}"
+pack=()
 for r in "${runs[@]}"; do
-  mkdir -p "$out/$r" && cp -r "/tmp/wr_$r/gauges" "/tmp/wr_$r/run.json" "$out/$r/" 2>/dev/null
   echo "== $r: $(tail -2 "$out/$r.log" | tr '\n' ' ')"
+  mv "$out/$r.log" "/tmp/wr_$r/" && pack+=("wr_$r/gauges" "wr_$r/run.json" "wr_$r/$r.log")
 done
+tar czf "$out/wave_runs.tgz" -C /tmp "${pack[@]}"
 echo "wave_runs: done in $((SECONDS - start)) s"
