@@ -8,6 +8,7 @@
 #include "case/parameters.hpp"
 #include "shoal/physics/damping.hpp"
 #include "shoal/physics/solitary_wave.hpp"
+#include "shoal/physics/wave_absorption.hpp"
 #include "shoal/physics/wave_spectrum.hpp"
 #include "shoal/physics/wavemaker.hpp"
 #include "shoal/core/vec.hpp"
@@ -65,6 +66,7 @@ struct MotionSpec {
   PistonWave piston;                 // Piston: regular waves along `direction`
   SpectralWave spectral;             // Spectral: an irregular sea or a focused group, along `direction`
   SolitaryWave solitary;             // Solitary: one solitary wave, along `direction`
+  WaveAbsorption absorption;         // Piston and Spectral: active absorption (<awas>), on top of the generation
   Vec3d direction{1, 0, 0};
   Vec3d amplitude;                   // Sinusoidal: x(t) = amplitude sin(2 pi frequency (t - start) + phase)
   double frequency = 0, phase = 0, start = 0;

@@ -182,6 +182,7 @@ struct Reader {
     } else if (wave == "solitary") attrs.push_back("height");
     else fail(c, "attribute 'wave': '" + wave + "' is not a wave this piston makes", "regular, irregular, focused or solitary");
     check_attributes(c, attrs);
+    check_children(c, {"awas"});
     const double depth = number(c, "depth", 0, 1e-4, 1e4, true), start = number(c, "start", 0, 0, 1e7);
     const double gravity = number(c, "gravity", 9.81, 0.01, 1e3);
     if (c->Attribute("direction")) m.direction = point(c, "direction");
@@ -217,6 +218,26 @@ struct Reader {
       m.kind = MotionSpec::Kind::Spectral;
       read_spectral(c, wave == "focused", depth, start, gravity, m.spectral);
     }
+    if (const XMLElement* a = c->FirstChildElement("awas")) {
+      if (a->NextSiblingElement("awas")) fail(a->NextSiblingElement("awas"), "a second <awas> in one <piston>");
+      read_awas(a, depth, start, gravity, m.absorption);
+    }
+  }
+
+  // <awas offset zmin zmax gain filter drift start/>: active absorption (include/shoal/physics/wave_absorption.hpp).
+  void read_awas(const XMLElement* a, double depth, double start, double gravity, WaveAbsorption& w) const {
+    check_attributes(a, {"offset", "zmin", "zmax", "gain", "filter", "drift", "start", "comment"});
+    w.on = true;
+    w.offset = number(a, "offset", 0, 0, 100, true);
+    w.zmin = number(a, "zmin", 0, -kMaxCoordinate, kMaxCoordinate, true);
+    w.zmax = number(a, "zmax", 0, -kMaxCoordinate, kMaxCoordinate, true);
+    if (w.zmax <= w.zmin) fail(a, "attribute 'zmax' must be above 'zmin'", "the gauge's line spans the surface's range");
+    w.gain = number(a, "gain", 1, 0, 10);
+    w.filter = number(a, "filter", 0.05, 0, 100);
+    w.drift = number(a, "drift", 10, 0, 1e6);
+    w.start = number(a, "start", start, 0, 1e7);
+    w.depth = depth;
+    w.gravity = gravity;
   }
 
   void read_spectral(const XMLElement* c, bool focused, double depth, double start, double gravity, SpectralWave& w) const {

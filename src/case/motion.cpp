@@ -108,6 +108,28 @@ std::vector<MotionSegment> expand_chain(const MotionChain& chain, double time_ma
   return out;
 }
 
+double target_elevation(const MotionSpec& m, double x, double t) {
+  double r = 0, dr = 0;
+  if (m.kind == MotionSpec::Kind::Piston) {
+    const PistonWave& w = m.piston;
+    if (t <= w.start || (w.duration > 0 && t > w.start + w.duration)) return 0;
+    w.ramp(t, r, dr);
+    if (w.order >= 2) return r * w.stokes2_eta(x, t);
+    return r * 0.5 * w.height * std::cos(w.k * x - w.omega * (t - w.start) - w.phase);
+  }
+  if (m.kind == MotionSpec::Kind::Spectral) {
+    const SpectralWave& w = m.spectral;
+    if (t <= w.start || (w.duration > 0 && t >= w.start + w.duration)) return 0;
+    w.ramp(t, r, dr);
+    return r * w.eta(x, t);
+  }
+  if (m.kind == MotionSpec::Kind::Solitary) {  // its theory counts x from the paddle's mean position
+    const SolitaryWave& w = m.solitary;
+    return t <= w.start ? 0.0 : w.eta(x - w.height / (w.kappa * w.depth) * std::tanh(w.theta0), t);
+  }
+  return 0;
+}
+
 std::string describe_motion(const MotionSpec& m) {
   char buf[400];
   switch (m.kind) {
@@ -146,7 +168,13 @@ std::string describe_motion(const MotionSpec& m) {
       break;
     case MotionSpec::Kind::Segments: std::snprintf(buf, sizeof buf, "chain of %zu pieces", m.segments.size()); break;
   }
-  return m.name + ": " + buf;
+  std::string line = m.name + ": " + buf;
+  if (m.absorption.on) {
+    std::snprintf(buf, sizeof buf, "; active absorption (long-wave, gauge %g m in front, filter %g s, drift %g s)",
+                  m.absorption.offset, m.absorption.filter, m.absorption.drift);
+    line += buf;
+  }
+  return line;
 }
 
 std::vector<std::string> motion_warnings(const MotionSpec& m) {

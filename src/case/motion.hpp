@@ -18,6 +18,10 @@ BodyState evaluate_motion(const MotionSpec& m, double t);
 // `file` and the movement's line for an id that is not there or a loop of over 1e6 pieces.
 std::vector<MotionSegment> expand_chain(const MotionChain& chain, double time_max, const std::string& file,
                                         int line);
+// The elevation the motion's wave theory asks for at distance x in front of the paddle's initial position (the
+// mean one of a regular or spectral piston) at time t, ramp included (0 for motions that make no wave): the
+// target of active absorption.
+double target_elevation(const MotionSpec& m, double x, double t);
 // One line saying what the motion is (for shoal check), starting with its name.
 std::string describe_motion(const MotionSpec& m);
 // Warnings about a motion (e.g. outside Madsen's validity limit); empty if none.

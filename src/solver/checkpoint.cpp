@@ -16,7 +16,8 @@ namespace shoal {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'O', 'A', 'L', 'C', 'K', 'P'};
-constexpr std::uint32_t kVersion = 3;  // 2: the lagged fields; 3: each frame's fluid count (1 and 2 are read too)
+constexpr std::uint32_t kVersion = 4;  // 2: the lagged fields; 3: each frame's fluid count; 4: the active absorption's
+                                       // state (1 to 3 are read too)
 
 // Streams straight into the file (no copy of the particle arrays on the way).
 class Writer {
@@ -137,6 +138,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c, const Partic
   particle_fields(w, particles);
   w.pod(std::uint64_t(particles.lagged.size()));
   for (const auto& l : particles.lagged) { w.text(l.name); w.array(l.bytes); }
+  w.pod(std::uint64_t(c.absorption.size()));
+  for (const auto& a : c.absorption) { w.pod(a.x); w.pod(a.u); w.pod(a.z0); w.pod(std::uint8_t(a.zeroed)); }
   out.close();
   if (!out) fail_output(tmp, "error writing " + tmp + " (disk full or file-size limit?)");
   commit_file(tmp, path);
@@ -156,7 +159,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   r.pod(version);
   if (std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw CaseError(path, 0, "--restart", "this is not a Shoal checkpoint", "point -o at the run directory");
-  if (version != kVersion && version != 1 && version != 2)
+  if (version < 1 || version > kVersion)
     throw CaseError(path, 0, "--restart",
                     "checkpoint format " + std::to_string(version) + ", this shoal reads " + std::to_string(kVersion),
                     "restart with the shoal version that wrote it, or run the case again");
@@ -191,6 +194,16 @@ Checkpoint read_checkpoint(const std::string& path) {
       r.text(l.name);
       r.array(l.bytes);
       c.particles.lagged.push_back(std::move(l));
+    }
+  }
+  if (version >= 4) {
+    r.pod(n);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      AbsorptionState a;
+      std::uint8_t zeroed = 0;
+      r.pod(a.x); r.pod(a.u); r.pod(a.z0); r.pod(zeroed);
+      a.zeroed = zeroed != 0;
+      c.absorption.push_back(a);
     }
   }
   if (!r.done()) throw CaseError(path, 0, "--restart", "the file has bytes after its end", "run the case again");

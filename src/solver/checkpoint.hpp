@@ -12,6 +12,7 @@
 #include "output/particle_writer.hpp"
 #include "backends/backend.hpp"
 #include "model/particles.hpp"
+#include "shoal/physics/wave_absorption.hpp"
 
 namespace shoal {
 
@@ -33,6 +34,7 @@ struct Checkpoint {
   std::vector<ExcludedParticle> excluded;
   // The physics parameters (key, text as given or defaulted); run-control keys are left out (restart_free_keys).
   std::vector<std::pair<std::string, std::string>> params;
+  std::vector<AbsorptionState> absorption;  // per motion: active absorption's correction (version 4)
   Particles particles;
 };
 

@@ -52,6 +52,7 @@ void RunFiles::save_checkpoint(const Particles& current, const Moment& m, const 
   ck.frames = writer_->frame_list();
   ck.excluded = excluded;
   ck.params = physics_parameters(sim_.spec().params);
+  ck.absorption = sim_.absorption_states();
   write_checkpoint(ck_path_, ck, current);
 }
 

@@ -11,6 +11,7 @@
 
 #include "case/generate.hpp"
 #include "case/motion.hpp"
+#include "measure/gauges.hpp"
 #include "output/log.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/decomposed_backend.hpp"
@@ -107,6 +108,28 @@ Simulation::Simulation(CaseSpec spec, Comm* comm) : spec_(std::move(spec)), setu
                                                    int(spec_.motions.size()));
   }
   current_ = initial_;
+  // Active absorption: its gauge stands `offset` in front of the paddle's face (the outermost particle of the
+  // moving block along the piston's direction, plus dp/2), at the block's centre across.
+  absorb_.assign(spec_.motions.size(), AbsorptionState{});
+  absorb_gauge_.assign(spec_.motions.size(), Vec3d());
+  for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
+    const MotionSpec& m = spec_.motions[b];
+    if (!m.absorption.on) continue;
+    double face = -std::numeric_limits<double>::infinity();
+    Vec3d centre;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < initial_.size(); ++i)
+      if (initial_.type[i] == kMovingBound && initial_.body[i] == b + 1) {
+        face = std::max(face, dot(initial_.pos[i], m.direction));
+        centre = centre + initial_.pos[i];
+        ++n;
+      }
+    if (n == 0)
+      throw CaseError(m.src.file, m.src.line, "<awas>", "no boundary particles move with this piston",
+                      "give a <solid> (or a drawn boundary) motion=\"" + m.name + "\"");
+    centre = centre * (1.0 / double(n));
+    absorb_gauge_[b] = centre + m.direction * (face + 0.5 * c.dp + m.absorption.offset - dot(centre, m.direction));
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -128,10 +151,39 @@ void Simulation::move_bodies(double t) {
   body_vel_.resize(spec_.motions.size());
   for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
     const BodyState st = evaluate_motion(spec_.motions[b], t);
-    body_disp_[b] = st.displacement;
-    body_vel_[b] = st.velocity;
+    const Vec3d& d = spec_.motions[b].direction;
+    body_disp_[b] = st.displacement + d * absorb_[b].x;
+    body_vel_[b] = st.velocity + d * absorb_[b].u;
   }
   backend_->move_bodies(body_disp_, body_vel_);
+}
+
+// Active absorption (include/shoal/physics/wave_absorption.hpp): each absorbing paddle's gauge is read at the state
+// just reached (time t, after a step of dt; dt = 0: zero the gauge on still water) and its correction stepped.
+void Simulation::absorb_waves(double t, double dt) {
+  const Constants& c = setup_.constants;
+  for (std::size_t b = 0; b < spec_.motions.size(); ++b) {
+    const MotionSpec& m = spec_.motions[b];
+    const WaveAbsorption& a = m.absorption;
+    if (!a.on) continue;
+    AbsorptionState& st = absorb_[b];
+    const double generated = dot(evaluate_motion(m, t).displacement, m.direction);
+    GaugeSpec g;
+    g.kind = GaugeSpec::Kind::Elevation;
+    g.point = absorb_gauge_[b] + m.direction * (generated + st.x);
+    g.zmin = a.zmin;
+    g.zmax = a.zmax;
+    const std::vector<GaugeProbe> probe{make_probe(g, c)};
+    std::vector<double> sums;
+    backend_->gauge_sums(probe, make_probe_context(c), sums);
+    const double z = probe_row(g, probe[0], c, sums.data())[0];
+    if (!std::isfinite(z)) continue;  // no water on the line: nothing to measure
+    if (!st.zeroed) {
+      st.z0 = z;
+      st.zeroed = true;
+    }
+    if (dt > 0 && t >= a.start) absorb_step(a, z - st.z0, target_elevation(m, a.offset + generated, t), dt, st);
+  }
 }
 
 // Drops the particles that left the density range or the domain (counted in the summary and logged);
@@ -250,6 +302,11 @@ RunSummary Simulation::run(const RunOptions& opt) {
 
   auto last_progress = start;
   bool output_failed = false;
+  if (opt.restart) {
+    if (resume.absorption.size() == absorb_.size()) absorb_ = resume.absorption;
+  } else {
+    absorb_waves(clock.t, 0);  // zero the absorbing paddles' gauges on still water
+  }
   move_bodies(clock.t);
   try {
     if (!opt.restart) {
@@ -264,6 +321,7 @@ RunSummary Simulation::run(const RunOptions& opt) {
       const double dt = stepper.advance(*backend_, clock, s);
       exclude_invalid(clock, dt, s, log, newline);
       out.sample_gauges(*backend_, clock.t);
+      absorb_waves(clock.t, dt);
       move_bodies(clock.t);
       if (clock.t >= next_out * (1 - 1e-12)) {
         while (next_out <= clock.t * (1 + 1e-12)) next_out += rs.time_out;

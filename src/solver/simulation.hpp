@@ -74,11 +74,14 @@ class Simulation {
 
   // The time loop (solver/time_stepper.hpp) with its outputs (solver/run_files.hpp).
   RunSummary run(const RunOptions& options);
+  // Active wave absorption (<awas>): the correction of each motion (zero where it has none), as checkpoints keep it.
+  const std::vector<AbsorptionState>& absorption_states() const { return absorb_; }
   // Benchmarks: uploads the initial particles and times `repeats` interactions (sort, forces) on them.
   InteractionTimes time_interaction(int repeats);
 
  private:
   void move_bodies(double t);
+  void absorb_waves(double t, double dt);
   void exclude_invalid(RunClock& clock, double dt, RunSummary& s, Log& log, bool newline);
   CaseSpec spec_;
   SimulationSetup setup_;
@@ -87,6 +90,8 @@ class Simulation {
   std::unique_ptr<Backend> backend_;
   Vec3d grid_min_, grid_max_;
   std::vector<Vec3d> body_disp_, body_vel_;  // the motions at the current time (move_bodies)
+  std::vector<AbsorptionState> absorb_;      // per motion: the active absorption's correction
+  std::vector<Vec3d> absorb_gauge_;          // per motion with <awas>: its gauge's point at zero displacement
   std::size_t memory_estimate_ = 0;
   Comm* comm_ = nullptr;  // set when the run has several ranks
 };

@@ -194,6 +194,37 @@ TEST(Restart, SpsStressComesBack) {
   EXPECT_NE(read_text(full / "diagnostics.csv"), read_text(zero / "diagnostics.csv"));
 }
 
+// Active absorption's correction (<awas>: the paddle's extra displacement and velocity, and its gauge's
+// still-water reading) is state of the time loop: the checkpoint keeps it (format 4), so a restart goes on bit
+// for bit. Control: the same restart with that state zeroed in the checkpoint must differ.
+TEST(Restart, ActiveAbsorptionStateComesBack) {
+  const fs::path full = fresh_dir("afull"), part = fresh_dir("apart"), zero = fresh_dir("azero");
+  std::string xml = read_text(kPiston);
+  const std::string piston = R"(ramp="1" direction="1 0 0"/>)";
+  ASSERT_NE(xml.find(piston), std::string::npos);
+  xml.replace(xml.find(piston), piston.size(),
+              R"(ramp="1" direction="1 0 0"><awas offset="0.1" zmin="0.4" zmax="1.0" filter="0.02"/></piston>)");
+  const std::string file = (full / "awas.xml").string();
+  std::ofstream(file) << xml;
+  Particles a, b, c;
+  ASSERT_EQ(run_case(file, with(kSymplectic, "TimeMax", "0.6"), full, false, &a).status, "finished");
+  for (const fs::path& d : {part, zero})
+    ASSERT_EQ(run_case(file, with(kSymplectic, "TimeMax", "0.3"), d, false).status, "finished");
+  Checkpoint ck = read_checkpoint(checkpoint_path(zero.string()));
+  ASSERT_EQ(ck.absorption.size(), 1u);
+  EXPECT_TRUE(ck.absorption[0].zeroed);
+  EXPECT_NE(ck.absorption[0].x, 0.0);
+  ck.absorption[0] = AbsorptionState{};
+  write_checkpoint(checkpoint_path(zero.string()), ck);
+  ASSERT_EQ(run_case(file, with(kSymplectic, "TimeMax", "0.6"), part, true, &b).status, "finished");
+  ASSERT_EQ(run_case(file, with(kSymplectic, "TimeMax", "0.6"), zero, true, &c).status, "finished");
+  expect_same_state(a, b);
+  const ById x = by_id(a), y = by_id(c);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < x.pos.size() && i < y.pos.size(); ++i) differ += !(x.pos[i].x == y.pos[i].x);
+  EXPECT_GT(differ, 0u) << "the restart without the absorption state should differ";
+}
+
 TEST(Restart, RefusesAnotherPhysicsOrNoCheckpoint) {
   const fs::path part = fresh_dir("refuse");
   ASSERT_EQ(run_case(kPiston, with(kSymplectic, "TimeMax", "0.05"), part, false).status, "finished");

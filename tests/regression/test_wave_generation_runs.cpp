@@ -27,6 +27,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
 
 #include "case/loader.hpp"
 #include "solver/simulation.hpp"
@@ -85,6 +88,69 @@ TEST(WaveRuns, SolitaryWaveKeepsItsHeightAndCelerity) {
   std::printf("celerity %.4f m/s (%+.2f %% of sqrt(g (d + H)) = %.4f)\n", c, 100 * (c / w.celerity - 1), w.celerity);
   EXPECT_NEAR(c, w.celerity, 0.02 * w.celerity);
   fs::remove_all(dir);
+}
+
+// 3. Active absorption (<awas>, include/shoal/physics/wave_absorption.hpp): the solitary wave of cases/SolitaryWave.xml
+//    in a flume shortened to 4 m, so that the wave reflected by the end wall is back at the paddle by t = 6 s.
+//    Without absorption the paddle, at rest after its stroke, reflects it again; with absorption it takes it out.
+//    The paddle's reflection coefficient: the crest of the wave coming back to x = 2 m from the paddle (t = 6.2 ..
+//    7.5 s) over the crest of the wave going to it (t = 4.4 .. 5.9 s). References: a wall reflects all of it
+//    (K_R = 1 less the loss on the way); long-wave absorption is exact for long waves (Schaffer & Klopman 2000),
+//    and a solitary wave at H/d = 0.2 is one (kappa d = 0.39). Bounds: with absorption K_R < 0.25; without (slow
+//    only) K_R > 0.8 and three times the absorbed one. Measured at dp 0.025 (H/dp 2.4): 0.952 without, 0.079 with.
+//    CI runs the absorbing paddle at dp 0.025 (a broken absorption reflects ~0.95 and fails); slow, both at 0.0125.
+std::string short_solitary_flume(bool absorb) {
+  std::ifstream in(std::string(SHOAL_SOURCE_DIR) + "/cases/SolitaryWave.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto swap = [&](const std::string& a, const std::string& b) {
+    const auto at = xml.find(a);
+    if (at == std::string::npos) throw std::runtime_error("cases/SolitaryWave.xml has no '" + a + "'");
+    xml.replace(at, a.size(), b);
+  };
+  swap(R"(<tank min="-0.5 0" max="7 0.6")", R"(<tank min="-0.5 0" max="4 0.6")");
+  swap(R"(<fluid min="0 0" max="7 0.3"/>)", R"(<fluid min="0 0" max="4 0.3"/>)");
+  swap(R"(<domain min="-1 -0.5" max="8 1"/>)", R"(<domain min="-1 -0.5" max="5 1"/>)");
+  swap(R"(<elevation name="eta_x1.5" x="1.5")", R"(<elevation name="eta_x2" x="2")");
+  if (absorb)
+    swap(R"(start="0.2" direction="1 0 0"/>)",
+         R"(start="0.2" direction="1 0 0"><awas offset="0.05" zmin="0.15" zmax="0.6"/></piston>)");
+  return xml;
+}
+
+double paddle_reflection(bool absorb, const std::vector<std::pair<std::string, std::string>>& set) {
+  const fs::path dir = temp_dir(absorb ? "awas_on" : "awas_off");
+  fs::remove_all(dir);
+  auto params = set;
+  if (const char* backend = std::getenv("SHOAL_TEST_BACKEND")) params.push_back({"backend", backend});
+  Simulation sim(load_case_from_string(short_solitary_flume(absorb), std::string(SHOAL_SOURCE_DIR) + "/cases/x.xml", params));
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.quiet = true;
+  const RunSummary s = sim.run(opt);
+  EXPECT_EQ(s.status, "finished") << s.message;
+  EXPECT_EQ(s.fluid_final, s.fluid_initial);
+  const auto to = testing::highest_crest(gauge_record(dir / "gauges" / "eta_x2.csv", 4.4, 5.9));
+  const auto back = testing::highest_crest(gauge_record(dir / "gauges" / "eta_x2.csv", 6.2, 7.5));
+  std::printf("%s absorption: crest at x = 2 m going to the paddle %.4f m (t %.2f s), coming back %.4f m (t %.2f s): "
+              "K_R = %.3f\n", absorb ? "with" : "without", to.height, to.time, back.height, back.time,
+              back.height / to.height);
+  EXPECT_GT(to.height, 0.8 * 0.06);  // the wave did come back from the wall
+  fs::remove_all(dir);
+  return back.height / to.height;
+}
+
+TEST(WaveRuns, ActiveAbsorptionTakesOutTheReturningWave) {
+#ifdef SHOAL_SLOW_TEST
+  const std::vector<std::pair<std::string, std::string>> set = {{"dp", "0.0125"}, {"TimeMax", "7.5"}, {"TimeOut", "10"}};
+  const double off = paddle_reflection(false, set);
+  EXPECT_GT(off, 0.8);
+#else
+  const std::vector<std::pair<std::string, std::string>> set = {{"dp", "0.025"}, {"TimeMax", "7.5"}, {"TimeOut", "10"}};
+  const double off = 0.952;  // measured (header)
+#endif
+  const double on = paddle_reflection(true, set);
+  EXPECT_LT(on, 0.25);
+  EXPECT_LT(on, off / 3);
 }
 
 #ifdef SHOAL_SLOW_TEST

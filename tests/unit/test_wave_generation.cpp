@@ -18,6 +18,7 @@
 #include "case/motion.hpp"
 #include "shoal/core/error.hpp"
 #include "shoal/physics/solitary_wave.hpp"
+#include "shoal/physics/wave_absorption.hpp"
 #include "shoal/physics/wave_spectrum.hpp"
 
 namespace shoal {
@@ -228,6 +229,33 @@ TEST(SolitaryWave, GoringPaddleMovesWithTheDepthAveragedVelocity) {
   EXPECT_EQ(v, 0.0);
 }
 
+// Active absorption's correction (wave_absorption.hpp) on signals whose answers are known: a steady excess
+// elevation e makes the paddle retreat at sqrt(g/d) e (long-wave theory: the velocity under a wave travelling
+// towards it), the low-pass filter reaches 1 - 1/e of a step in `filter` seconds, and the drift term draws a
+// displaced paddle back as exp(-t/drift).
+TEST(WaveAbsorption, CorrectionFollowsTheLongWaveVelocity) {
+  WaveAbsorption a;
+  a.on = true; a.depth = 0.4; a.filter = 0; a.drift = 0;
+  AbsorptionState s;
+  const double dt = 1e-3, e = 0.01, speed = std::sqrt(9.81 / 0.4) * e;
+  for (int i = 0; i < 1000; ++i) absorb_step(a, e, 0.0, dt, s);
+  EXPECT_NEAR(s.u, -speed, 1e-15);
+  EXPECT_NEAR(s.x, -speed * 1.0, 1e-12);
+  a.filter = 0.1;
+  AbsorptionState f;
+  for (int i = 0; i < 100; ++i) absorb_step(a, e, 0.0, dt, f);  // t = filter
+  EXPECT_NEAR(f.u / -speed, 1 - std::exp(-1.0), 5e-3);
+  a.filter = 0; a.drift = 2;
+  AbsorptionState d;
+  d.x = 0.05;
+  for (int i = 0; i < 2000; ++i) absorb_step(a, 0.0, 0.0, dt, d);  // t = drift
+  EXPECT_NEAR(d.x / 0.05, std::exp(-1.0), 1e-3);
+  // no correction without a returning wave: measured = target
+  AbsorptionState z;
+  for (int i = 0; i < 100; ++i) absorb_step(a, 0.02, 0.02, dt, z);
+  EXPECT_EQ(z.x, 0.0);
+}
+
 std::string piston_case(const std::string& piston) {
   return R"(<case name="w" dim="2"><parameters><parameter key="dp" value="0.05"/><parameter key="Visco" value="0.01"/><parameter key="TimeMax" value="10"/><parameter key="TimeOut" value="1"/></parameters>
 <motions>)" + piston + R"(</motions>
@@ -274,6 +302,18 @@ TEST(WaveLoader, PistonWavesOfEveryKind) {
           "unknown attribute 'height'");
   refused(R"(<piston name="p" wave="solitary" height="0.4" depth="0.5"/>)", "H/d up to 0.6");
   refused(R"(<piston name="p" wave="solitary" height="0.1" depth="0.5" period="2"/>)", "unknown attribute 'period'");
+  refused(R"(<piston name="p" height="0.1" period="2" depth="0.5"><awas offset="0.1" zmin="0.6" zmax="0.3"/></piston>)",
+          "'zmax' must be above 'zmin'");
+  refused(R"(<piston name="p" height="0.1" period="2" depth="0.5"><awas zmin="0.3" zmax="0.6"/></piston>)",
+          "missing attribute 'offset'");
+  refused(R"(<piston name="p" height="0.1" period="2" depth="0.5"><awas offset="0.1" zmin="0.3" zmax="0.6" lag="1"/></piston>)",
+          "unknown attribute 'lag'");
+  const CaseSpec w = load_case_from_string(
+      piston_case(R"(<piston name="p" height="0.1" period="2" depth="0.5"><awas offset="0.1" zmin="0.3" zmax="0.8"/></piston>)"),
+      "w.xml");
+  EXPECT_TRUE(w.motions[0].absorption.on);
+  EXPECT_EQ(w.motions[0].absorption.filter, 0.05);
+  EXPECT_EQ(w.motions[0].absorption.depth, 0.5);
 }
 
 }  // namespace
