@@ -304,7 +304,8 @@ RunSummary Simulation::run(const RunOptions& opt) {
   bool output_failed = false;
   if (opt.restart) {
     if (resume.absorption.size() == absorb_.size()) absorb_ = resume.absorption;
-  } else {
+  } else {  // a fresh start (also of a second run() of this Simulation): no correction yet
+    absorb_.assign(absorb_.size(), AbsorptionState{});
     absorb_waves(clock.t, 0);  // zero the absorbing paddles' gauges on still water
   }
   move_bodies(clock.t);
