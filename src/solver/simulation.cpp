@@ -173,10 +173,9 @@ void Simulation::absorb_waves(double t, double dt) {
     g.point = absorb_gauge_[b] + m.direction * (generated + st.x);
     g.zmin = a.zmin;
     g.zmax = a.zmax;
-    const std::vector<GaugeProbe> probe{make_probe(g, c)};
-    std::vector<double> sums;
-    backend_->gauge_sums(probe, make_probe_context(c), sums);
-    const double z = probe_row(g, probe[0], c, sums.data())[0];
+    absorb_probe_.assign(1, make_probe(g, c));
+    backend_->gauge_sums(absorb_probe_, make_probe_context(c), absorb_sums_);
+    const double z = probe_row(g, absorb_probe_[0], c, absorb_sums_.data())[0];
     if (!std::isfinite(z)) continue;  // no water on the line: nothing to measure
     if (!st.zeroed) {
       st.z0 = z;

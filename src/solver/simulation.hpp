@@ -92,6 +92,8 @@ class Simulation {
   std::vector<Vec3d> body_disp_, body_vel_;  // the motions at the current time (move_bodies)
   std::vector<AbsorptionState> absorb_;      // per motion: the active absorption's correction
   std::vector<Vec3d> absorb_gauge_;          // per motion with <awas>: its gauge's point at zero displacement
+  std::vector<GaugeProbe> absorb_probe_;     // absorb_waves' one probe and its sums, kept between steps
+  std::vector<double> absorb_sums_;
   std::size_t memory_estimate_ = 0;
   Comm* comm_ = nullptr;  // set when the run has several ranks
 };
