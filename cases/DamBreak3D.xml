@@ -24,4 +24,23 @@
     <solid min="0.6635 0.295 0" max="0.8245 0.698 0.161" comment="the obstacle box"/>
     <fluid min="1.992 0 0" max="3.22 1.0 0.55"/>
   </geometry>
+  <!-- The experiment's sensors (tools/spheric2.py compares them): H1-H4 water height on vertical lines at y = 0.5;
+       P1-P4 on the box's upstream face (x = 0.8245) and P5-P8 on its top (z = 0.161), y = 0.5. A pressure gauge
+       is a Shepard interpolation of the fluid, so each P point sits 0.01 m off the face into the water (the
+       sensors' radius is 4.5 mm), and it counts from a kernel sum of 0.2 (P1 is 0.021 m above the floor: at the
+       floor-box corner the fluid fills about a quarter of its kernel). -->
+  <gauges interval="0.001">
+    <elevation name="H1" x="0.496" y="0.5" zmin="0" zmax="1.0"/>
+    <elevation name="H2" x="0.992" y="0.5" zmin="0" zmax="1.0"/>
+    <elevation name="H3" x="1.488" y="0.5" zmin="0" zmax="1.0"/>
+    <elevation name="H4" x="2.638" y="0.5" zmin="0" zmax="1.0"/>
+    <pressure name="P1" point="0.8345 0.5 0.021" threshold="0.2"/>
+    <pressure name="P2" point="0.8345 0.5 0.061" threshold="0.2"/>
+    <pressure name="P3" point="0.8345 0.5 0.101" threshold="0.2"/>
+    <pressure name="P4" point="0.8345 0.5 0.141" threshold="0.2"/>
+    <pressure name="P5" point="0.8035 0.5 0.171" threshold="0.2"/>
+    <pressure name="P6" point="0.7635 0.5 0.171" threshold="0.2"/>
+    <pressure name="P7" point="0.7235 0.5 0.171" threshold="0.2"/>
+    <pressure name="P8" point="0.6835 0.5 0.171" threshold="0.2"/>
+  </gauges>
 </case>

@@ -147,7 +147,8 @@ struct GaugeSpec {
   Vec3d point;                  // Velocity, Pressure: the point; Elevation, MaxZ: x (and y) of the line
   double zmin = 0, zmax = 0, dz = 0;  // Elevation: the vertical line sampled every dz (Line: every dz too)
   Vec3d to;                     // Line: the surface along any line from `point` to `to` (DualSPHysics' swl)
-  double threshold = 0;         // Elevation: kernel-sum threshold of "water" (0 = 0.4 in 2D, 0.5 in 3D)
+  double threshold = 0;         // Elevation, Line: kernel-sum threshold of "water" (0 = 0.4 in 2D, 0.5 in 3D);
+                                // Pressure: the least kernel sum it reads at (0 = 0.5)
   double distlimit = 0;         // MaxZ: horizontal distance from the line
 };
 

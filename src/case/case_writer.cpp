@@ -156,6 +156,7 @@ struct Writer {
         case GaugeSpec::Kind::Pressure:
           out << "    <" << (g.kind == GaugeSpec::Kind::Velocity ? "velocity" : "pressure") << attr("name", g.name)
               << attr("point", vec(g.point));
+          if (g.kind == GaugeSpec::Kind::Pressure && g.threshold > 0) out << attr("threshold", num(g.threshold));
           break;
         case GaugeSpec::Kind::MaxZ:
           out << "    <maxz" << attr("name", g.name) << xy();

@@ -431,10 +431,15 @@ struct Reader {
         if (norm(g.to - g.point) == 0) fail(c, "'from' and 'to' are the same point");
         g.dz = number(c, "dz", 0, 0, 1e3);
         g.threshold = number(c, "threshold", 0, 0, 1);
-      } else if (kind == "velocity" || kind == "pressure") {
+      } else if (kind == "velocity") {
         check_attributes(c, {"name", "point", "comment"});
-        g.kind = kind == "velocity" ? GaugeSpec::Kind::Velocity : GaugeSpec::Kind::Pressure;
+        g.kind = GaugeSpec::Kind::Velocity;
         g.point = point(c, "point");
+      } else if (kind == "pressure") {
+        check_attributes(c, {"name", "point", "threshold", "comment"});
+        g.kind = GaugeSpec::Kind::Pressure;
+        g.point = point(c, "point");
+        g.threshold = number(c, "threshold", 0, 0, 1);
       } else {
         check_attributes(c, {"name", "x", "y", "distlimit", "comment"});
         g.kind = GaugeSpec::Kind::MaxZ;

@@ -132,7 +132,10 @@ std::vector<double> probe_row(const GaugeSpec& g, const GaugeProbe& p, const Con
     case GaugeSpec::Kind::Velocity:
       if (sums[0] <= 0) return {0, 0, 0, 0};
       return {sums[1] / sums[0], sums[2] / sums[0], sums[3] / sums[0], sums[0]};
-    case GaugeSpec::Kind::Pressure: return {sums[0] >= 0.5 ? sums[1] / sums[0] : kNaN, sums[0]};
+    case GaugeSpec::Kind::Pressure: {
+      const double least = g.threshold > 0 ? g.threshold : 0.5;
+      return {sums[0] >= least && sums[0] > 0 ? sums[1] / sums[0] : kNaN, sums[0]};
+    }
     case GaugeSpec::Kind::MaxZ: return {sums[0]};
     case GaugeSpec::Kind::Line: return line_surface_from_sums(g, p, sums, elevation_threshold(g, c));
   }

@@ -299,6 +299,18 @@ TEST(Gauges, ElevationOfStillWaterAndShepardVelocity) {
   pr.kind = GaugeSpec::Kind::Pressure;
   pr.point = Vec3d(0.5, 0, 0.25);
   EXPECT_NEAR(GaugeRecorder::evaluate(pr, c, p)[0], 1000 * 9.81 * 0.25, 0.01 * 1000 * 9.81 * 0.25);
+  // Just above the surface the kernel holds less fluid than the default 0.5: nan, unless the gauge's own
+  // threshold is lower (cases/DamBreak3D.xml's sensors at the floor-box corner use 0.2).
+  pr.point = Vec3d(0.5, 0, 0.51);
+  const auto edge = GaugeRecorder::evaluate(pr, c, p);
+  ASSERT_GT(edge[1], 0.2);
+  ASSERT_LT(edge[1], 0.5);
+  EXPECT_TRUE(std::isnan(edge[0]));
+  pr.threshold = 0.2;
+  const auto low = GaugeRecorder::evaluate(pr, c, p);
+  EXPECT_TRUE(std::isfinite(low[0]));
+  EXPECT_GE(low[0], 0.0);
+  EXPECT_LT(low[0], 1000 * 9.81 * 0.05);  // the particles it reads lie within 2h = 0.05 of the surface
   GaugeSpec m;
   m.kind = GaugeSpec::Kind::MaxZ;
   m.point = Vec3d(0.5, 0, 0);
@@ -315,6 +327,18 @@ TEST(Loader, PistonWavesCaseHasItsParts) {
   EXPECT_EQ(s.gauges.gauges.size(), 7u);
   Simulation sim(load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/PistonWaves.xml"));
   EXPECT_EQ(sim.initial_particles().count(kMovingBound), 3u * 33u);  // 0.09 x 1.0 at dp 0.03
+}
+
+TEST(Loader, SphericTest2CaseHasTheExperimentsSensors) {
+  const CaseSpec s = load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak3D.xml");
+  ASSERT_EQ(s.gauges.gauges.size(), 12u);  // H1-H4, P1-P8 (Kleefsman et al. 2005)
+  int pressures = 0;
+  for (const auto& g : s.gauges.gauges)
+    if (g.kind == GaugeSpec::Kind::Pressure) {
+      ++pressures;
+      EXPECT_DOUBLE_EQ(g.threshold, 0.2) << g.name;
+    }
+  EXPECT_EQ(pressures, 8);
 }
 
 TEST(Loader, MotionErrors) {
