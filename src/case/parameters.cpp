@@ -94,8 +94,9 @@ std::vector<ParamDef> build_table() {
        "the wall; Shoal makes the ghost nodes of its tanks, solids and slopes).",
        {{"dbc", 1}, {"mdbc", 2}}},
       {"SlipMode", P::Enum, "vel0", 0, kInf, "-",
-       "mDBC's wall velocity: vel0 (the wall's own motion, DualSPHysics' 1). noslip (2) and freeslip (3) are "
-       "refused: not implemented. Needs Boundary=mdbc.",
+       "mDBC's wall velocity: vel0 (the wall's own motion, DualSPHysics' 1), noslip (2: the fluid's velocity along "
+       "the wall at the ghost node, mirrored, so that it is the wall's at the interface) or freeslip (3: the same, "
+       "copied: no shear). Needs Boundary=mdbc.",
        {{"vel0", 1}, {"noslip", 2}, {"freeslip", 3}}},
       // --- time ---
       {"TimeMax", P::Real, "", 0, 1e7, "s", "Simulated time.", {}},

@@ -50,7 +50,8 @@ struct Formulation {
   int verlet_steps = 40;
   double cfl = 0.2, dt_ini = 0, dt_min = 0, dt_fixed = 0;
   double rho_out_min = 700, rho_out_max = 1300;
-  bool mdbc = false;  // Boundary=mdbc (shoal/physics/mdbc.hpp), slip mode vel0
+  bool mdbc = false;  // Boundary=mdbc (shoal/physics/mdbc.hpp)
+  int slip_mode = 1;  // its SlipMode: 1 vel0, 2 no-slip, 3 free-slip (shoal::SlipMode)
 };
 
 struct RunSettings {

@@ -166,8 +166,7 @@ SimulationSetup make_setup(const CaseSpec& spec) {
   f.mdbc = p.integer("Boundary") == 2;
   if (p.given("SlipMode") && !f.mdbc)
     fail("SlipMode", "the slip mode belongs to mDBC, and Boundary is dbc", "set Boundary=mdbc, or remove SlipMode");
-  if (p.integer("SlipMode") != 1)
-    fail("SlipMode", "mDBC's no-slip and free-slip modes are not implemented", "use SlipMode=vel0");
+  f.slip_mode = p.integer("SlipMode");
   if (f.mdbc && !spec.geometry.drawing.empty())
     fail("Boundary", "mDBC needs the ghost nodes of every wall, and Shoal makes them for its own <tank>, <solid> and "
          "<slope> only, not for a drawing (a DualSPHysics case's boxes)", "use Boundary=dbc, or describe the walls with "

@@ -132,8 +132,8 @@ TEST(CudaBackend, DamBreakHundredStepsMatchesCpu) {
 
 // The same with the Symplectic scheme, shifting, Fourtakas diffusion, laminar viscosity, the cubic spline
 // and advanced shifting (its free-surface pass), with its ALE terms and the non-conservative pressure, and mDBC
-// walls (its ghost-node pass, with either kernel): every term combination the dispatcher can pick runs the same
-// code on both sides.
+// walls (its ghost-node pass, with either kernel, and its no-slip and free-slip wall velocities): every term
+// combination the dispatcher can pick runs the same code on both sides.
 TEST(CudaBackend, OtherTermsMatchCpu) {
   SKIP_WITHOUT_GPU();
   const std::string file = std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak2D.xml";
@@ -145,7 +145,9 @@ TEST(CudaBackend, OtherTermsMatchCpu) {
            {{"Kernel", "cubic"}}, {{"Shifting", "advanced"}},
            {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}},
            {{"Shifting", "advanced"}, {"ShiftAdvALE", "1"}, {"ShiftAdvNCPress", "1"}},
-           {{"Boundary", "mdbc"}}, {{"Boundary", "mdbc"}, {"Kernel", "cubic"}}}) {
+           {{"Boundary", "mdbc"}}, {{"Boundary", "mdbc"}, {"Kernel", "cubic"}},
+           {{"Boundary", "mdbc"}, {"SlipMode", "noslip"}, {"ViscoTreatment", "laminar"}, {"Visco", "1e-6"}},
+           {{"Boundary", "mdbc"}, {"SlipMode", "freeslip"}}}) {
     auto set = common;
     set.insert(set.end(), extra.begin(), extra.end());
     auto cpu_set = set, gpu_set = set;

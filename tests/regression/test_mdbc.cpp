@@ -122,5 +122,95 @@ TEST(Mdbc, StillWaterWallsCarryTheHydrostaticPressureAndHoldTheFluid) {
   EXPECT_LT(mdbc.wall_error, dbc.wall_error);
 }
 
+// Slip modes. A channel periodic along x between two walls (z = 0 and z = H), the water at rest at t = 0 and
+// driven by a body force g along x, laminar viscosity nu: the start-up of plane Poiseuille flow, whose exact
+// solution (e.g. Morris, Fox & Zhu 1997, J. Comput. Phys. 136, eq. 21, the series SPH papers check against) is
+//   u(z, t) = g z (H - z) / (2 nu) - sum_{n odd} 4 g H^2 / (nu pi^3 n^3) sin(n pi z / H) exp(-n^2 pi^2 nu t / H^2)
+// with no-slip walls, and u = g t everywhere with free-slip walls (no shear: the force accelerates the water as
+// a block). Measured at t = 0.3 s (the steady profile's 86 %): the RMS of the fluid particles' u_x against the
+// solution at their z, over the peak of the no-slip solution at that time.
+struct ChannelFlow {
+  double error = 0;                // RMS (u - u_exact) / max u_exact(t)
+  double mean = 0, spread = 0;     // mean u_x and (max - min) u_x of the fluid, m/s
+  std::string boundary;
+};
+
+ChannelFlow channel(const std::string& boundary, const std::string& slip) {
+  const double H = 0.1, g = 0.4, nu = 0.01, t_end = 0.3;  // the case below: 0.06 m long, dp 0.005
+  const std::string dp = "0.005";
+  std::string xml = "<case name=\"channel\" dim=\"2\"><parameters>"
+      "<parameter key=\"dp\" value=\"" + dp + "\"/><parameter key=\"hdp\" value=\"1.5\"/>"
+      "<parameter key=\"gravity\" value=\"0.4 0 0\"/><parameter key=\"speedsound\" value=\"4\"/>"
+      "<parameter key=\"ViscoTreatment\" value=\"laminar\"/><parameter key=\"Visco\" value=\"0.01\"/>"
+      "<parameter key=\"StepAlgorithm\" value=\"symplectic\"/><parameter key=\"DensityDT\" value=\"fourtakas\"/>"
+      "<parameter key=\"TimeMax\" value=\"0.3\"/><parameter key=\"TimeOut\" value=\"0.3\"/>"
+      "<parameter key=\"Boundary\" value=\"" + boundary + "\"/>";
+  if (!slip.empty()) xml += "<parameter key=\"SlipMode\" value=\"" + slip + "\"/>";
+  // The domain ends at the upper wall's top face, so that the ghost nodes of its outer layer mirror inwards.
+  xml += "</parameters><geometry><domain min=\"0 -0.02\" max=\"0.06 0.115\" periodic=\"x\"/>"
+         "<solid min=\"0 -0.015\" max=\"0.06 0\"/><solid min=\"0 0.1\" max=\"0.06 0.115\"/>"
+         "<fluid min=\"0 0\" max=\"0.06 0.1\"/></geometry></case>";
+  Simulation sim(load_case_from_string(xml, "channel.xml"));
+  ChannelFlow r;
+  r.boundary = sim.terms().boundary;
+  const double pi = 3.14159265358979323846;
+  const auto exact = [&](double z, double t) {
+    double u = g * z * (H - z) / (2 * nu);
+    for (int n = 1; n < 200; n += 2)
+      u -= 4 * g * H * H / (nu * pi * pi * pi * n * n * n) * std::sin(n * pi * z / H) * std::exp(-n * n * pi * pi * nu * t / (H * H));
+    return u;
+  };
+  RunOptions opt;
+  opt.output_without_files = true;
+  bool seen = false;
+  opt.on_output = [&](double t, long, const Particles& p) {
+    if (t < t_end - 1e-9) return;
+    seen = true;
+    const double peak = exact(H / 2, t);
+    double sq = 0, sum = 0, lo = 1e9, hi = -1e9;
+    int n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.type[i] != kFluid) continue;
+      const double u = p.vel[i].x, e = (u - exact(p.pos[i].z, t)) / peak;
+      sq += e * e;
+      sum += u;
+      lo = std::min(lo, u);
+      hi = std::max(hi, u);
+      ++n;
+    }
+    r.error = std::sqrt(sq / n);
+    r.mean = sum / n;
+    r.spread = hi - lo;
+  };
+  const RunSummary s = sim.run(opt);
+  EXPECT_EQ(s.status, "finished") << s.message;
+  EXPECT_TRUE(seen);
+  EXPECT_EQ(s.fluid_initial, s.fluid_final);
+  std::printf("channel, dp %s, %s: RMS error against start-up Poiseuille %.2f %% of its peak %.4f m/s; mean u %.4f m/s "
+              "(free-slip: g t = %.4f), spread %.4f m/s\n", dp.c_str(), r.boundary.c_str(), 100 * r.error,
+              exact(H / 2, t_end), r.mean, g * t_end, r.spread);
+  return r;
+}
+
+TEST(Mdbc, NoSlipWallsGivePoiseuilleFlowAndFreeSlipWallsNoDrag) {
+  const ChannelFlow noslip = channel("mdbc", "noslip");
+  const ChannelFlow freeslip = channel("mdbc", "freeslip");
+  const ChannelFlow vel0 = channel("mdbc", "");
+  const ChannelFlow dbc = channel("dbc", "");
+  EXPECT_EQ(noslip.boundary, "mDBC (English2022, no-slip)");
+  EXPECT_EQ(freeslip.boundary, "mDBC (English2022, free-slip)");
+  // No-slip: measured 1.28 % at dp 0.005 (20 particles across); 3 % allows the profile's discretisation by a
+  // kernel 3 dp wide at the walls. vel0 and DBC (walls at rest at their own particles, below the interface: the
+  // fluid slips over the first half row) measured 11.5 %: the bound is what the slip mode buys.
+  EXPECT_LT(noslip.error, 0.03);
+  EXPECT_GT(vel0.error, 0.03);
+  EXPECT_GT(dbc.error, 0.03);
+  // Free-slip: the mean within 2 % of g t (measured -0.6 %) and the profile flat to 2 % of it (0.25 %); with
+  // no-slip walls the mean is 27 % of g t at this time and the spread 36 %.
+  const double gt = 0.4 * 0.3;
+  EXPECT_NEAR(freeslip.mean, gt, 0.02 * gt);
+  EXPECT_LT(freeslip.spread, 0.02 * gt);
+}
+
 }  // namespace
 }  // namespace shoal

@@ -202,6 +202,10 @@ const std::vector<Formulation>& formulations() {
       // mDBC walls (Boundary=mdbc, shoal/physics/mdbc.hpp): the boundary density from the fluid at the ghost nodes
       // (the moving piston's in the slow matrix's steep waves; in CI, MpiRuns' PistonWaves runs)
       {"mdbc", {{"Boundary", "mdbc"}}},
+      // mDBC's no-slip and free-slip walls (SlipMode): the viscous term sees the walls' velocity from the
+      // fluid's at the ghost nodes (not on the jet and the plunge: see unmatched_row)
+      {"mdbc_noslip", {{"Boundary", "mdbc"}, {"SlipMode", "noslip"}}},
+      {"mdbc_freeslip", {{"Boundary", "mdbc"}, {"SlipMode", "freeslip"}}},
   };
   return f;
 }
@@ -232,7 +236,7 @@ void check_stable(const HardCase& hc, const Formulation& form) {
       << "particles left rho in [RhopOutMin, RhopOutMax]: see " << dir / "excluded.csv";
   // mDBC shares advanced shifting's splash bound: on the plunge its walls let the run-up jet climb the far wall
   // faster (no DBC gap to drag it), and 4 of its particles leave the top at 12 m/s at t = 1.14 s (CPU, 2026-12-22).
-  const bool splashes = form.name.rfind("advanced", 0) == 0 || form.name == "mdbc";
+  const bool splashes = form.name.rfind("advanced", 0) == 0 || form.name.rfind("mdbc", 0) == 0;
   const std::size_t allowed = splashes ? std::max(hc.allowed_position_exclusions, hc.advanced_shifting_exclusions)
                                        : hc.allowed_position_exclusions;
   EXPECT_LE(s.excluded_position, allowed) << "see " << dir / "excluded.csv";
@@ -327,7 +331,18 @@ bool slow_row(const std::string& hard_case, const std::string& formulation) {
   if (hard_case == "DamBreak2DPlunge")
     return !(formulation == "standard" || formulation == "advanced_ale_ncp" || formulation == "mdbc");
   if (hard_case == "DropIntoPool" && formulation == "mdbc") return true;
+  if (formulation.rfind("mdbc_", 0) == 0) return hard_case != "DropIntoPool";  // CI: the drop
   return !impact && formulation != "standard";
+}
+
+// Rows the matrix leaves out, and why (docs/stability.md, issue 33): mDBC's slip modes on the jet and the plunge.
+// Free-slip walls have no friction, so the run-up jets climb the jet's 1 m side walls and fall outside the tank
+// (counted as fluid behind a wall: x = -0.037 m, z = 0.93 m at t = 0.225 s) and reach the plunge's domain top;
+// no-slip leaves one spray particle of the jet's run-up below RhopOutMin (t = 0.18 s, x = 0.02 m) and one
+// plunge particle over the far wall (measured on 2 cores, 2026-12-24).
+bool unmatched_row(const std::string& hard_case, const std::string& formulation) {
+  const bool slip = formulation == "mdbc_noslip" || formulation == "mdbc_freeslip";
+  return slip && (hard_case == "JetOnPlate" || hard_case == "DamBreak2DPlunge");
 }
 
 using Row = std::pair<int, int>;  // (case, formulation)
@@ -336,7 +351,8 @@ std::vector<Row> rows(const std::vector<HardCase>& cases, bool slow) {
   std::vector<Row> r;
   for (int c = 0; c < int(cases.size()); ++c)
     for (int f = 0; f < int(formulations().size()); ++f)
-      if (slow_row(cases[c].name, formulations()[f].name) == slow) r.push_back({c, f});
+      if (!unmatched_row(cases[c].name, formulations()[f].name) && slow_row(cases[c].name, formulations()[f].name) == slow)
+        r.push_back({c, f});
   return r;
 }
 

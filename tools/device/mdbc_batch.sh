@@ -1,7 +1,8 @@
 #!/bin/bash
 # Issue 33's GPU rows in one call (tools/device/gpu_batch.sh builds build-gpu and runs these side by side):
 #   cuda-tests      ctest -L cuda (CudaBackend.OtherTermsMatchCpu has mDBC's two variants)
-#   stab-mdbc       the stability matrix's mDBC rows, CI and slow, on the CUDA backend
+#   stab-mdbc       the stability matrix's mDBC rows, CI and slow, on the CUDA backend, but the 60 s still water's
+#   stab-long-K     those (StillWaterLong*, 6 rows), shard K of 3
 #   spheric-W-DP    cases/DamBreak3D.xml (SPHERIC Test 2) with walls W (dbc|mdbc) at dp DP to 6 s (tools/spheric2.py)
 #   lobovsky-W-DP   cases/Lobovsky2D.xml with walls W at dp DP (tools/lobovsky.py)
 #   piston          cases/PistonWaves.xml, DBC and mDBC at dp 0.03 and 0.015 (tools/convergence.py, resumable)
@@ -17,13 +18,15 @@ shoal_job() {  # NAME CASE WALLS DP TMAX: a run that goes on from its checkpoint
 else build-gpu/shoal run $case -o $d --backend cuda --force $sets --set TimeOut=$6; fi"
 }
 jobs=()
-for j in "${@:-cuda-tests stab-mdbc spheric-dbc-0.02 spheric-mdbc-0.02 spheric-dbc-0.015 spheric-mdbc-0.015 \
+for j in "${@:-cuda-tests stab-mdbc stab-long-0 stab-long-1 stab-long-2 spheric-dbc-0.02 spheric-mdbc-0.02 spheric-dbc-0.015 spheric-mdbc-0.015 \
 lobovsky-dbc-0.0025 lobovsky-mdbc-0.0025 lobovsky-dbc-0.00125 lobovsky-mdbc-0.00125 piston}"; do
   for k in $j; do
     case $k in
       cuda-tests) jobs+=(cuda-tests) ;;
       stab-mdbc)  jobs+=("stab-mdbc:SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability --gtest_filter='*mdbc*'; \
-SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability_slow --gtest_filter='*mdbc*'") ;;
+SHOAL_TEST_BACKEND=cuda build-gpu/tests/test_stability_slow --gtest_filter='*mdbc*-*StaysStable/StillWaterLong*'") ;;
+      stab-long-*) k=${k#stab-long-}; jobs+=("stab-long-$k:SHOAL_TEST_BACKEND=cuda GTEST_TOTAL_SHARDS=3 GTEST_SHARD_INDEX=$k \
+build-gpu/tests/test_stability_slow --gtest_filter='*StaysStable/StillWaterLong*mdbc*'") ;;
       spheric-*)  w=${k#spheric-}; jobs+=("$(shoal_job "$k" cases/DamBreak3D.xml "${w%%-*}" "${w#*-}" 6 1)") ;;
       lobovsky-*) w=${k#lobovsky-}; jobs+=("$(shoal_job "$k" cases/Lobovsky2D.xml "${w%%-*}" "${w#*-}" 0.72 0.1)") ;;
       piston)     jobs+=("piston:python3 tools/convergence.py cases/PistonWaves.xml --backend cuda \

@@ -90,6 +90,7 @@ class ParticleBackend final : public Backend {
     needs_.term_fields = forces_.fields;
     needs_.advanced = s.formulation.advanced_shifting();
     needs_.mdbc = s.formulation.mdbc;
+    needs_.mdbc_slip = s.formulation.mdbc && s.formulation.slip_mode != int(SlipMode::Vel0);
     mdbc_params_ = make_mdbc_params(s);
     shift_law_ = make_shift_law(s);
     if (needs_.advanced) {
@@ -103,7 +104,7 @@ class ParticleBackend final : public Backend {
   std::string name() const override { return exec_.describe() + ": " + terms().joined(); }
   TermNames terms() const override {
     TermNames t = forces_.names;
-    t.boundary = needs_.mdbc ? "mDBC (English2022, vel0)" : "DBC";
+    t.boundary = needs_.mdbc ? std::string("mDBC (English2022, ") + slip_name(mdbc_params_.slip) + ")" : "DBC";
     return t;
   }
   std::size_t size() const override { return n_; }
@@ -192,7 +193,9 @@ class ParticleBackend final : public Backend {
     sort_by_cell();
     if (has_halo_) mark_halo();
     if (needs_.mdbc && !predicted_) mdbc_pass();  // at the start of the step (Verlet) or its predictor
-    return forces_only(needs_.advanced && !predicted_);
+    const StepMaxima m = forces_only(needs_.advanced && !predicted_);
+    if (needs_.mdbc_slip) slip_pass();
+    return m;
   }
 
   // mDBC: every boundary particle's density from the fluid at its ghost node (writes boundary densities, reads
@@ -204,6 +207,13 @@ class ParticleBackend final : public Backend {
   }
   template <class Kernel>
   void mdbc_pass_with(const Kernel& w) {
+    if (!needs_.mdbc_slip) return mdbc_pass_slip<false>(w);
+    f_.slip_vel.resize(n_);
+    mdbc_pass_slip<true>(w);
+  }
+  // kSlip: no-slip or free-slip, the wall particles' velocities too (vel0 leaves them to the motion).
+  template <bool kSlip, class Kernel>
+  void mdbc_pass_slip(const Kernel& w) {
     const ParticleView in = view_of(f_, n_, 0);
     const NeighbourCells cells = exec_.cells();
     const MdbcParams p = mdbc_params_;
@@ -211,10 +221,42 @@ class ParticleBackend final : public Backend {
     const std::uint8_t* body = needs_.bodies ? f_.body.data() : nullptr;
     const RigidPose* pose = needs_.bodies ? body_pose_.data() : nullptr;
     real* rho = f_.rho.data();
+    Vec3f* vel = kSlip ? f_.slip_vel.data() : nullptr;
     exec_.parallel_for(n_, [=] SHOAL_HD(std::uint32_t i) {
       if (in.type[i] == kFluid) return;
-      const Vec3f g = body && body[i] ? turned_offset(pose[body[i] - 1], ghost[i]) : ghost[i];
-      rho[i] = mdbc_density(w, p, cells, in, g, i);
+      const bool moving = body && body[i];
+      const Vec3f g = moving ? turned_offset(pose[body[i] - 1], ghost[i]) : ghost[i];
+      const Vec3d v_m = moving ? rigid_velocity_at(pose[body[i] - 1], in.pos[i]) : Vec3d();
+      Vec3f v;
+      rho[i] = mdbc_wall<kSlip>(w, p, cells, in, g, i, v_m, v);
+      if (kSlip) vel[i] = v;  // (a plain if: a CUDA lambda cannot first capture inside if constexpr)
+    });
+  }
+
+  // mDBC no-slip/free-slip: the viscous acceleration of the fluid next to the walls, with the walls' slip
+  // velocity in place of their motion's (which the force loop used, in continuity too). After every
+  // interaction, so that a run without slip walls has no such loop.
+  void slip_pass() {
+    const Constants& c = setup_.constants;
+    if (setup_.formulation.kernel == KernelKind::Wendland) slip_pass_kernel(WendlandC2(c.h, c.dim));
+    else slip_pass_kernel(CubicSpline(c.h, c.dim));
+  }
+  template <class Kernel>
+  void slip_pass_kernel(const Kernel& w) {
+    switch (setup_.formulation.visco) {
+      case ViscoKind::Artificial: return slip_pass_with(w, ArtificialViscosity::build(setup_, w));
+      case ViscoKind::Laminar: return slip_pass_with(w, LaminarViscosity::build(setup_, w));
+      case ViscoKind::LaminarSps: return slip_pass_with(w, LaminarViscosity::build(setup_, w));  // its laminar part
+    }
+  }
+  template <class Kernel, class Viscosity>
+  void slip_pass_with(const Kernel& w, const Viscosity& visc) {
+    const ParticleView in = view_of(f_, n_, 0);
+    const NeighbourCells cells = exec_.cells();
+    const SlipPairParams p = make_slip_pair_params(setup_);
+    exec_.parallel_for(n_, [=] SHOAL_HD(std::uint32_t i) {
+      if (in.type[i] != kFluid) return;
+      in.ace[i] += slip_viscosity_correction(w, visc, p, cells, in, i);
     });
   }
 

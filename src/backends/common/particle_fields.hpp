@@ -47,6 +47,7 @@ enum class FieldNeed : std::uint8_t {
   Term,              // a compiled term names it (its `fields`)
   Halo,              // a decomposed run (parallel/decomposed_backend.hpp): the rank holds halo copies
   Mdbc,              // Boundary=mdbc (shoal/physics/mdbc.hpp)
+  MdbcSlip,          // and its SlipMode is noslip or freeslip
 };
 
 struct FieldInfo {
@@ -60,7 +61,7 @@ struct FieldInfo {
 // What a run has, for FieldNeed.
 struct FieldNeeds {
   bool bodies = false, verlet = false, shifting = false, cleaning = false, advanced = false, halo = false;
-  bool mdbc = false;
+  bool mdbc = false, mdbc_slip = false;
   std::string term_fields;  // the fields the compiled terms name, space-separated
   bool operator()(const FieldInfo& f) const {
     if (f.need == FieldNeed::Term) return named(f.name);
@@ -83,6 +84,7 @@ struct FieldNeeds {
       case FieldNeed::Term: return false;  // by name: operator()(FieldInfo)
       case FieldNeed::Halo: return halo;
       case FieldNeed::Mdbc: return mdbc;
+      case FieldNeed::MdbcSlip: return mdbc_slip;
     }
     return false;
   }
@@ -118,7 +120,8 @@ struct FieldNeeds {
   X(SymTensor3f, sps_tau, Lagged, Term, true, true)      /* SPS stress tau / rho^2 (sps.hpp) */  \
   X(SymTensor3f, sps_strain, Scratch, Term, false, false) /* SPS strain rate of this interaction */ \
   X(std::uint8_t, halo, Scratch, Halo, false, false)     /* 1: a halo copy of another rank's particle */ \
-  X(Vec3f, ghost, Lagged, Mdbc, true, true)  /* mDBC: x_ghost - x of a boundary particle at t = 0 (mdbc.hpp) */
+  X(Vec3f, ghost, Lagged, Mdbc, true, true)  /* mDBC: x_ghost - x of a boundary particle at t = 0 (mdbc.hpp) */ \
+  X(Vec3f, slip_vel, StepPass, MdbcSlip, false, false)  /* mDBC no-slip/free-slip: the wall velocity the viscous term sees */
 
 // Every type a field has (the reorder scratch keeps one array of each); a field of a new type adds it here.
 template <template <class> class Array>

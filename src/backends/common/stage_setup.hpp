@@ -46,7 +46,18 @@ inline MdbcParams make_mdbc_params(const SimulationSetup& s) {
   p.support2 = real(c.support() * c.support());
   p.mass_fluid = real(c.mass_fluid);
   p.law.rho0 = real(c.rho0);
+  p.slip = SlipMode(s.formulation.slip_mode);
   p.law.two_d = c.dim == 2;
+  return p;
+}
+
+inline SlipPairParams make_slip_pair_params(const SimulationSetup& s) {
+  SlipPairParams p;
+  const Constants& c = s.constants;
+  p.support2 = real(c.support() * c.support());
+  p.eta2 = real(c.eta2());
+  p.mass_bound = real(c.mass_bound);
+  p.two_d = c.dim == 2;
   return p;
 }
 

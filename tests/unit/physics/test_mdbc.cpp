@@ -95,5 +95,65 @@ TEST(Mdbc, FallsBackToShepardWhenTheMatrixIsSingularAndToRho0WithoutFluid) {
   EXPECT_EQ(law.density(above, Vec3f(0, 0, 0.2)), real(1000));
 }
 
+// No-slip and free-slip (the header's "Velocity"): the same corrected interpolation reproduces a velocity linear
+// in space at the ghost node (tolerance as the density's: float rounding), from the same elimination as the
+// density (which must not change: bitwise), and the slip modes mirror or copy its part along the wall.
+void expect_linear_velocity_reproduced(int dim) {
+  const double dp = 0.01, h = 1.2 * std::sqrt(double(dim)) * dp, mass = 1000 * std::pow(dp, dim);
+  const WendlandC2 w(h, dim);
+  const auto rho = [](const Vec3d& p) { return 1010.0 - 400.0 * p.z + 150.0 * p.x; };
+  const auto u = [dim](const Vec3d& p) {  // a shear flow along x (and y) with some flow towards the wall
+    return Vec3d(0.2 + 3.0 * p.z - 1.0 * p.x, dim == 3 ? -0.1 + 2.0 * p.z : 0.0, -0.05 + 0.5 * p.x);
+  };
+  const Cloud c = half_space(dim, dp, rho);
+  MdbcLaw law;
+  law.rho0 = 1000;
+  law.two_d = dim == 2;
+  for (const Vec3d a : {Vec3d(0.003, 0, -0.005), Vec3d(-0.002, dim == 3 ? 0.004 : 0.0, -0.025)}) {
+    const Vec3d ghost(a.x, a.y, -a.z);
+    const MdbcSums s = sums_at(c, ghost, w, mass);
+    MdbcVelocitySums v;
+    for (std::size_t b = 0; b < c.pos.size(); ++b) {
+      const Vec3f r(ghost - c.pos[b]);
+      const real d = norm(r);
+      if (d >= 2 * w.h) continue;
+      add_mdbc_velocity(v, real(mass / c.rho[b]), Vec3f(u(c.pos[b])), r, w.w(d), d > 0 ? w.grad_factor(d) : real(0));
+    }
+    Vec3d u_g;
+    const Vec3f to_wall(a - ghost);
+    EXPECT_EQ(law.density_and_velocity(s, v, to_wall, Vec3d(), u_g), law.density(s, to_wall));
+    const Vec3d exact = u(ghost);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR((k == 0 ? u_g.x : k == 1 ? u_g.y : u_g.z), (k == 0 ? exact.x : k == 1 ? exact.y : exact.z), 1e-5)
+          << "component " << k << " at the ghost of z = " << a.z;
+    // the Shepard average misses the shear (the wall cuts the ghost node's support): the correction is tested
+    EXPECT_GT(std::fabs(v.shepard[0] / s.shepard - exact.x), 5e-5);  // 5x the tolerance above
+    // a wall moving along x at 0.1 m/s: no-slip mirrors the relative tangential velocity (the linear profile
+    // continued through the interface: u(a) relative to the wall), free-slip copies it; neither lets the
+    // fluid's normal velocity through (the normal part stays the wall's, zero)
+    const Vec3d v_m(0.1, 0, 0);
+    const Vec3f g(ghost - a);
+    const Vec3f noslip = slip_velocity(SlipMode::NoSlip, u_g, v_m, g);
+    const Vec3f freeslip = slip_velocity(SlipMode::FreeSlip, u_g, v_m, g);
+    EXPECT_NEAR(noslip.x, 0.1 - (u_g.x - 0.1), 1e-6);
+    EXPECT_NEAR(noslip.y, -u_g.y, 1e-6);
+    EXPECT_NEAR(freeslip.x, u_g.x, 1e-6);
+    EXPECT_NEAR(freeslip.y, u_g.y, 1e-6);
+    EXPECT_EQ(noslip.z, 0.0f);
+    EXPECT_EQ(freeslip.z, 0.0f);
+    const Vec3f vel0 = slip_velocity(SlipMode::Vel0, u_g, v_m, g);
+    EXPECT_EQ(vel0.x, 0.1f);
+    EXPECT_EQ(vel0.y, 0.0f);
+    EXPECT_EQ(vel0.z, 0.0f);
+  }
+  // without fluid at the ghost node the velocity is the wall's own
+  Vec3d u_g;
+  law.density_and_velocity(MdbcSums{}, MdbcVelocitySums{}, Vec3f(0, 0, -0.01), Vec3d(0.3, 0, 0), u_g);
+  EXPECT_EQ(u_g.x, 0.3);
+}
+
+TEST(Mdbc, LinearVelocityAtTheGhostNodeAndTheSlipModes2D) { expect_linear_velocity_reproduced(2); }
+TEST(Mdbc, LinearVelocityAtTheGhostNodeAndTheSlipModes3D) { expect_linear_velocity_reproduced(3); }
+
 }  // namespace
 }  // namespace shoal
