@@ -28,7 +28,8 @@
        P1-P4 on the box's upstream face (x = 0.8245) and P5-P8 on its top (z = 0.161), y = 0.5. A pressure gauge
        is a Shepard interpolation of the fluid, so each P point sits 0.01 m off the face into the water (the
        sensors' radius is 4.5 mm), and it counts from a kernel sum of 0.2 (P1 is 0.021 m above the floor: at the
-       floor-box corner the fluid fills about a quarter of its kernel). -->
+       floor-box corner the fluid fills about a quarter of its kernel). P1w-P8w read the wall particles' pressure at
+       the sensors themselves, on the faces (meaningful with mDBC, whose walls carry the fluid's pressure). -->
   <gauges interval="0.001">
     <elevation name="H1" x="0.496" y="0.5" zmin="0" zmax="1.0"/>
     <elevation name="H2" x="0.992" y="0.5" zmin="0" zmax="1.0"/>
@@ -42,5 +43,13 @@
     <pressure name="P6" point="0.7635 0.5 0.171" threshold="0.2"/>
     <pressure name="P7" point="0.7235 0.5 0.171" threshold="0.2"/>
     <pressure name="P8" point="0.6835 0.5 0.171" threshold="0.2"/>
+    <pressure name="P1w" point="0.8245 0.5 0.021" of="walls" threshold="0.2"/>
+    <pressure name="P2w" point="0.8245 0.5 0.061" of="walls" threshold="0.2"/>
+    <pressure name="P3w" point="0.8245 0.5 0.101" of="walls" threshold="0.2"/>
+    <pressure name="P4w" point="0.8245 0.5 0.141" of="walls" threshold="0.2"/>
+    <pressure name="P5w" point="0.8035 0.5 0.161" of="walls" threshold="0.2"/>
+    <pressure name="P6w" point="0.7635 0.5 0.161" of="walls" threshold="0.2"/>
+    <pressure name="P7w" point="0.7235 0.5 0.161" of="walls" threshold="0.2"/>
+    <pressure name="P8w" point="0.6835 0.5 0.161" of="walls" threshold="0.2"/>
   </gauges>
 </case>

@@ -7,6 +7,8 @@
      experiments, tests/data/validation/dambreak2d_Lobovsky2014_H300_sensor2_percentiles_aquagpusph.csv (first
      impact at t sqrt(g/H) = 2.46, median peak 1.87 rho g H at 2.60, i.e. t = 0.455 s).
        shoal run cases/Lobovsky2D.xml -o runs/lobovsky && tools/lobovsky.py runs/lobovsky
+     p_s2_wall reads the wall particles' pressure on the sensor's face instead (tools/lobovsky.py --gauge p_s2_wall):
+     with mDBC their density is the fluid's, extrapolated to them.
      Walls: DBC by default; option set Boundary=mdbc for mDBC. dp 0.005 m (7,200 fluid particles): about 2 min
      on 2 cores. -->
 <case name="Lobovsky2D" dim="2">
@@ -28,5 +30,6 @@
   </geometry>
   <gauges interval="0.0002">
     <pressure name="p_s2" point="1.6025 0 0.015"/>
+    <pressure name="p_s2_wall" point="1.61 0 0.015" of="walls" threshold="0.2" comment="the wall particles at the sensor (meaningful with mDBC)"/>
   </gauges>
 </case>

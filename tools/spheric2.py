@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Gauges of a DamBreak3D run (SPHERIC Test 2, cases/DamBreak3D.xml) against the MARIN experiment.
 
-usage: spheric2.py RUN_DIR [RUN_DIR ...] [--tmax 6] [--bin 0.01] [--plot p.png]
+usage: spheric2.py RUN_DIR [RUN_DIR ...] [--tmax 6] [--bin 0.01] [--walls] [--plot p.png]
 Reference: Kleefsman et al. (2005), J. Comput. Phys. 206, 363-393; SPHERIC benchmark Test 2 (Issa & Violeau 2006):
 pressures P1-P8 on the box and water heights H1-H4, raw at about 1 kHz
 (tests/data/validation/dambreak3d_SPHERIC_Test2_Kleefsman2005_experiment.csv; the original file's columns
@@ -10,6 +10,7 @@ raw pressure is noisy and its single-sample spikes are not what a run of a few c
 compared on the bins of [0, tmax]. Printed for each run and sensor: the RMS error over the bins, and for the
 pressures the first impact peak (P1-P4 over t < 0.8 s; P5-P8, which are wet later, over t < 2.5 s) and its time
 against the experiment's. A dry pressure gauge (nan: too little fluid at its point) reads 0 Pa, as a dry sensor does.
+--walls compares the gauges P1w-P8w instead (the wall particles' pressure on the box's faces, of="walls").
 """
 import argparse
 import math
@@ -48,11 +49,11 @@ def binned(t, v, width, tmax):
         return centres, np.where(count > 0, total / np.maximum(count, 1), np.nan)
 
 
-def read_run(run_dir):
-    """{sensor: (t, value)} of a run's gauges (dry pressure gauges read 0 Pa)."""
+def read_run(run_dir, walls=False):
+    """{sensor: (t, value)} of a run's gauges (dry pressure gauges read 0 Pa); walls: P1 from gauge P1w, ..."""
     out = {}
     for name in HEIGHTS + PRESSURES:
-        path = os.path.join(run_dir, "gauges", name + ".csv")
+        path = os.path.join(run_dir, "gauges", name + ("w" if walls and name.startswith("P") else "") + ".csv")
         if not os.path.exists(path):
             raise SystemExit(f"error: {path} is missing: run cases/DamBreak3D.xml (it has the sensors' gauges)")
         g = so.load_reference_csv(path)
@@ -94,12 +95,13 @@ def main():
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--tmax", type=float, default=6.0)
     ap.add_argument("--bin", type=float, default=0.01)
+    ap.add_argument("--walls", action="store_true")
     ap.add_argument("--plot")
     a = ap.parse_args()
     ref = experiment()
     results = []
     for run in a.runs:
-        data = read_run(run)
+        data = read_run(run, a.walls)
         last = min(float(np.nanmax(data[n][0])) for n in data)
         tmax = min(a.tmax, last)
         results.append((run, data, compare(data, ref, a.bin, tmax), tmax))

@@ -149,6 +149,7 @@ struct GaugeSpec {
   Vec3d to;                     // Line: the surface along any line from `point` to `to` (DualSPHysics' swl)
   double threshold = 0;         // Elevation, Line: kernel-sum threshold of "water" (0 = 0.4 in 2D, 0.5 in 3D);
                                 // Pressure: the least kernel sum it reads at (0 = 0.5)
+  bool walls = false;           // Pressure: of="walls", read the wall particles' pressure (mDBC) instead of the fluid's
   double distlimit = 0;         // MaxZ: horizontal distance from the line
 };
 

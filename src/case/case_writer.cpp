@@ -157,6 +157,7 @@ struct Writer {
           out << "    <" << (g.kind == GaugeSpec::Kind::Velocity ? "velocity" : "pressure") << attr("name", g.name)
               << attr("point", vec(g.point));
           if (g.kind == GaugeSpec::Kind::Pressure && g.threshold > 0) out << attr("threshold", num(g.threshold));
+          if (g.kind == GaugeSpec::Kind::Pressure && g.walls) out << attr("of", "walls");
           break;
         case GaugeSpec::Kind::MaxZ:
           out << "    <maxz" << attr("name", g.name) << xy();

@@ -436,10 +436,13 @@ struct Reader {
         g.kind = GaugeSpec::Kind::Velocity;
         g.point = point(c, "point");
       } else if (kind == "pressure") {
-        check_attributes(c, {"name", "point", "threshold", "comment"});
+        check_attributes(c, {"name", "point", "threshold", "of", "comment"});
         g.kind = GaugeSpec::Kind::Pressure;
         g.point = point(c, "point");
         g.threshold = number(c, "threshold", 0, 0, 1);
+        const std::string of = c->Attribute("of") ? c->Attribute("of") : "fluid";
+        if (of != "fluid" && of != "walls") fail(c, "attribute 'of': '" + of + "' must be 'fluid' or 'walls'");
+        g.walls = of == "walls";
       } else {
         check_attributes(c, {"name", "x", "y", "distlimit", "comment"});
         g.kind = GaugeSpec::Kind::MaxZ;

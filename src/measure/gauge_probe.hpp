@@ -3,7 +3,8 @@
 // keeps kProbeSums accumulators over the fluid particles the probe selects:
 //   elevation  sample k at z_k = zmin + k dz on the vertical line:  [0] sum_b V_b W(|x_k - x_b|)
 //   velocity   one sample at the point:  [0] sum V_b W, [1..3] sum V_b W u_b
-//   pressure   one sample at the point:  [0] sum V_b W, [1] sum V_b W P(rho_b)
+//   pressure   one sample at the point:  [0] sum V_b W, [1] sum V_b W P(rho_b); of="walls": over the wall
+//              particles instead of the fluid (V_b = m_wall / rho_b: mDBC's walls carry the fluid's pressure)
 //   maxz       one sample:               [0] the highest z of the selected particles (NaN: none)
 //   line       sample k at point + k step on any line (DualSPHysics' swl):  [0] sum_b V_b W(|x_k - x_b|)
 // The row written to the CSV is made from the accumulators on the host (probe_row in gauges.cpp), so the
@@ -11,6 +12,7 @@
 #pragma once
 #include <cmath>
 
+#include "model/particles.hpp"
 #include "shoal/core/periodic_box.hpp"
 #include "shoal/core/vec.hpp"
 #include "shoal/physics/eos.hpp"
@@ -20,7 +22,9 @@ namespace shoal {
 
 constexpr int kProbeSums = 4;
 
-enum ProbeKind : int { kProbeElevation = 0, kProbeVelocity = 1, kProbePressure = 2, kProbeMaxZ = 3, kProbeLine = 4 };
+enum ProbeKind : int {
+  kProbeElevation = 0, kProbeVelocity = 1, kProbePressure = 2, kProbeMaxZ = 3, kProbeLine = 4, kProbeWallPressure = 5
+};
 
 struct GaugeProbe {
   Vec3d point;        // the point, or x (and y) of the vertical line, or the start of a line
@@ -40,11 +44,16 @@ struct ProbeContext {
   WendlandC2 w;
   TaitEos eos;
   PeriodicBox periodic;
-  double mass = 0, support2 = 0;
+  double mass = 0, mass_wall = 0, support2 = 0;
   bool three_d = false;
 };
 
 SHOAL_HD inline bool probe_is_line(const GaugeProbe& g) { return g.kind == kProbeElevation || g.kind == kProbeMaxZ; }
+
+// Whether the probe reads particles of this type: the wall pressure the walls, every other probe the fluid.
+SHOAL_HD inline bool probe_reads(const GaugeProbe& g, std::uint8_t type) {
+  return g.kind == kProbeWallPressure ? type != kFluid : type == kFluid;
+}
 
 // Whether the probe uses fluid particle at pos (the caller passes fluid particles only).
 SHOAL_HD inline bool probe_selects(const GaugeProbe& g, const ProbeContext& c, const Vec3d& pos) {
@@ -77,13 +86,13 @@ SHOAL_HD inline void probe_add(const GaugeProbe& g, int k, const ProbeContext& c
                                            : g.point;
   const double r2 = norm2(c.periodic.nearest(pos - x));
   if (r2 > c.support2) return;
-  const double wv = c.mass / rho * c.w.w(real(sqrt(r2)));
+  const double wv = (g.kind == kProbeWallPressure ? c.mass_wall : c.mass) / rho * c.w.w(real(sqrt(r2)));
   sums[0] += wv;
   if (g.kind == kProbeVelocity) {
     sums[1] += wv * vel.x;
     sums[2] += wv * vel.y;
     sums[3] += wv * vel.z;
-  } else if (g.kind == kProbePressure) {
+  } else if (g.kind == kProbePressure || g.kind == kProbeWallPressure) {
     sums[1] += wv * c.eos.pressure(rho);
   }
 }

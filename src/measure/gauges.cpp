@@ -60,6 +60,7 @@ ProbeContext make_probe_context(const Constants& c) {
   x.eos = TaitEos(c.rho0, c.gamma, c.c0, c.background_pressure);
   x.periodic = c.periodic;
   x.mass = c.mass_fluid;
+  x.mass_wall = c.mass_bound;
   x.support2 = c.support() * c.support();
   x.three_d = c.dim == 3;
   return x;
@@ -90,7 +91,7 @@ GaugeProbe make_probe(const GaugeSpec& g, const Constants& c) {
       break;
     }
     case GaugeSpec::Kind::Velocity: p.kind = kProbeVelocity; break;
-    case GaugeSpec::Kind::Pressure: p.kind = kProbePressure; break;
+    case GaugeSpec::Kind::Pressure: p.kind = g.walls ? kProbeWallPressure : kProbePressure; break;
     case GaugeSpec::Kind::MaxZ: {
       p.kind = kProbeMaxZ;
       const double d = g.distlimit > 0 ? g.distlimit : support;
@@ -116,7 +117,7 @@ void accumulate_probes(const std::vector<GaugeProbe>& probes, const ProbeContext
   for (const auto& g : probes) {
     near.clear();
     for (std::size_t i = 0; i < n; ++i)
-      if (type[i] == kFluid && probe_selects(g, c, pos[i])) near.push_back(i);
+      if (probe_reads(g, type[i]) && probe_selects(g, c, pos[i])) near.push_back(i);
     for (int k = 0; k < g.samples; ++k) {
       double* s = sums.data() + offset + std::size_t(k) * kProbeSums;
       probe_start(g, s);

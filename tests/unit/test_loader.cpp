@@ -54,6 +54,21 @@ TEST(Loader, UnknownAttributeSuggests) {
   EXPECT_NE(e.find("did you mean 'layers'"), std::string::npos) << e;
 }
 
+TEST(Loader, PressureGaugeReadsFluidOrWalls) {
+  std::string xml = kGood;
+  const std::string gauges = "<gauges interval=\"0.01\"><pressure name=\"w\" point=\"0.5 0\" of=\"wall\"/></gauges>";
+  xml.insert(xml.find("</case>"), gauges);
+  const std::string e = error_of(xml);
+  EXPECT_NE(e.find("<pressure>: attribute 'of': 'wall' must be 'fluid' or 'walls'"), std::string::npos) << e;
+  std::string good = kGood;
+  good.insert(good.find("</case>"), "<gauges interval=\"0.01\"><pressure name=\"w\" point=\"0.5 0\" of=\"walls\"/>"
+                                   "<pressure name=\"f\" point=\"0.5 0.1\"/></gauges>");
+  const CaseSpec spec = load_case_from_string(good, "good.xml");
+  ASSERT_EQ(spec.gauges.gauges.size(), 2u);
+  EXPECT_TRUE(spec.gauges.gauges[0].walls);
+  EXPECT_FALSE(spec.gauges.gauges[1].walls);
+}
+
 TEST(Loader, UnknownParameterSuggests) {
   const std::string e = error_of(kGood, {{"Viscoo", "0.1"}});
   EXPECT_NE(e.find("parameter 'Viscoo': unknown key (did you mean 'Visco'?)"), std::string::npos) << e;

@@ -311,6 +311,20 @@ TEST(Gauges, ElevationOfStillWaterAndShepardVelocity) {
   EXPECT_TRUE(std::isfinite(low[0]));
   EXPECT_GE(low[0], 0.0);
   EXPECT_LT(low[0], 1000 * 9.81 * 0.05);  // the particles it reads lie within 2h = 0.05 of the surface
+  // of="walls": the wall particles' pressure. On the floor face under 0.5 m of water the floor's particles
+  // (hydrostatic at their own depth, 0.5 to 2.5 dp below the face) read between rho g H and rho g (H + 2.5 dp);
+  // the fluid gauge at the same point sees half a kernel of fluid above it.
+  GaugeSpec wall;
+  wall.kind = GaugeSpec::Kind::Pressure;
+  wall.walls = true;
+  wall.threshold = 0.2;
+  wall.point = Vec3d(0.5, 0, 0);
+  const auto floor = GaugeRecorder::evaluate(wall, c, p);
+  EXPECT_GT(floor[0], 1000 * 9.81 * 0.5);
+  EXPECT_LT(floor[0], 1000 * 9.81 * (0.5 + 2.5 * 0.02));
+  EXPECT_GT(floor[1], 0.2);
+  wall.point = Vec3d(0.5, 0, 0.25);  // mid-water: no wall particle within the kernel
+  EXPECT_TRUE(std::isnan(GaugeRecorder::evaluate(wall, c, p)[0]));
   GaugeSpec m;
   m.kind = GaugeSpec::Kind::MaxZ;
   m.point = Vec3d(0.5, 0, 0);
@@ -331,14 +345,17 @@ TEST(Loader, PistonWavesCaseHasItsParts) {
 
 TEST(Loader, SphericTest2CaseHasTheExperimentsSensors) {
   const CaseSpec s = load_case(std::string(SHOAL_SOURCE_DIR) + "/cases/DamBreak3D.xml");
-  ASSERT_EQ(s.gauges.gauges.size(), 12u);  // H1-H4, P1-P8 (Kleefsman et al. 2005)
-  int pressures = 0;
+  ASSERT_EQ(s.gauges.gauges.size(), 20u);  // H1-H4, P1-P8 (Kleefsman et al. 2005), P1w-P8w on the walls
+  int pressures = 0, walls = 0;
   for (const auto& g : s.gauges.gauges)
     if (g.kind == GaugeSpec::Kind::Pressure) {
       ++pressures;
+      walls += g.walls;
       EXPECT_DOUBLE_EQ(g.threshold, 0.2) << g.name;
+      EXPECT_EQ(g.walls, g.name.back() == 'w') << g.name;
     }
-  EXPECT_EQ(pressures, 8);
+  EXPECT_EQ(pressures, 16);
+  EXPECT_EQ(walls, 8);
 }
 
 TEST(Loader, MotionErrors) {

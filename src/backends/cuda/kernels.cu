@@ -12,9 +12,9 @@ __global__ void probe_select_kernel(std::uint32_t n, const std::uint8_t* type, c
                                     int probe_count, ProbeContext c, unsigned* counts, std::uint32_t* lists,
                                     unsigned capacity) {
   const std::uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n || type[i] != kFluid) return;
+  if (i >= n) return;
   for (int p = 0; p < probe_count; ++p)
-    if (probe_selects(probes[p], c, pos[i])) {
+    if (probe_reads(probes[p], type[i]) && probe_selects(probes[p], c, pos[i])) {
       const unsigned slot = atomicAdd(counts + p, 1u);
       if (slot < capacity) lists[std::size_t(p) * capacity + slot] = i;
     }
