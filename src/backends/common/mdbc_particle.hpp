@@ -17,11 +17,6 @@ struct MdbcParams {
   SlipMode slip = SlipMode::Vel0;
 };
 
-// The velocity of the rigid block at `pose` at the point pos (place_rigid's velocity, from where the point is).
-SHOAL_HD inline Vec3d rigid_velocity_at(const RigidPose& p, const Vec3d& pos) {
-  if (!p.rotates()) return p.velocity;
-  return p.velocity + cross(p.axis, pos - p.pivot - p.displacement) * p.omega;
-}
 
 // The ghost offset g of a particle of a block at `pose` whose offset was g0 at t = 0.
 SHOAL_HD inline Vec3f turned_offset(const RigidPose& p, const Vec3f& g0) {

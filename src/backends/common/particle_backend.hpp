@@ -226,7 +226,7 @@ class ParticleBackend final : public Backend {
       if (in.type[i] == kFluid) return;
       const bool moving = body && body[i];
       const Vec3f g = moving ? turned_offset(pose[body[i] - 1], ghost[i]) : ghost[i];
-      const Vec3d v_m = moving ? rigid_velocity_at(pose[body[i] - 1], in.pos[i]) : Vec3d();
+      const Vec3d v_m(in.vel[i]);  // the motion's (move_bodies sets it; an MPI halo copy carries it), 0 if fixed
       Vec3f v;
       rho[i] = mdbc_wall<kSlip>(w, p, cells, in, g, i, v_m, v);
       if (kSlip) vel[i] = v;  // (a plain if: a CUDA lambda cannot first capture inside if constexpr)
