@@ -5,7 +5,7 @@
 #   stab-long-K     those (StillWaterLong*, 6 rows), shard K of 3
 #   spheric-W-DP    cases/DamBreak3D.xml (SPHERIC Test 2) with walls W (dbc|mdbc) at dp DP to 6 s (tools/spheric2.py)
 #   lobovsky-W-DP   cases/Lobovsky2D.xml with walls W at dp DP (tools/lobovsky.py)
-#   piston          cases/PistonWaves.xml, DBC, mDBC and mDBC no-slip at dp 0.03 and 0.015 (tools/convergence.py, resumable)
+#   piston          cases/PistonWaves.xml, DBC, mDBC and mDBC no-slip at dp 0.03 and 0.015 (PISTON_DP) (tools/convergence.py, resumable)
 # A run cut by the deadline writes its checkpoint; called again with the same STATE, each goes on from it.
 # usage: DEADLINE=S STATE=DIR STATE_OUT=DIR tools/device/mdbc_batch.sh [JOB...]   (default: all of the above)
 set -u
@@ -30,7 +30,7 @@ build-gpu/tests/test_stability_slow --gtest_filter='*StaysStable/StillWaterLong*
       spheric-*)  w=${k#spheric-}; jobs+=("$(shoal_job "$k" cases/DamBreak3D.xml "${w%%-*}" "${w#*-}" 6 1)") ;;
       lobovsky-*) w=${k#lobovsky-}; jobs+=("$(shoal_job "$k" cases/Lobovsky2D.xml "${w%%-*}" "${w#*-}" 0.72 0.1)") ;;
       piston)     jobs+=("piston:python3 tools/convergence.py cases/PistonWaves.xml --backend cuda \
---shoal build-gpu/shoal --dp 0.03 0.015 --formulations case mdbc mdbc-noslip --jobs 6 --progress-every 120 -o $batch/mdbc_piston") ;;
+--shoal build-gpu/shoal --dp ${PISTON_DP:-0.03 0.015} --formulations case mdbc mdbc-noslip --jobs 6 --progress-every 120 -o $batch/mdbc_piston") ;;
       *) echo "mdbc_batch: unknown job '$k'" >&2; exit 2 ;;
     esac
   done
