@@ -46,6 +46,19 @@ MdbcSums sums_at(const Cloud& c, const Vec3d& ghost, const WendlandC2& w, double
   return s;
 }
 
+MdbcLaw water_law(int dim) {
+  MdbcLaw law;
+  law.rho0 = 1000;
+  law.two_d = dim == 2;
+  return law;
+}
+
+// The wall particles the tests place: the first layer of a wall at z = -dp/2 and the third at z = -2.5 dp (its
+// ghost at +2.5 dp, where the support is cut by the wall), off the lattice's columns.
+std::vector<Vec3d> wall_particles(int dim) {
+  return {Vec3d(0.003, 0, -0.005), Vec3d(-0.002, dim == 3 ? 0.004 : 0.0, -0.025)};
+}
+
 void expect_linear_field_reproduced(int dim) {
   const double dp = 0.01, h = 1.2 * std::sqrt(double(dim)) * dp, mass = 1000 * std::pow(dp, dim);
   const WendlandC2 w(h, dim);
@@ -53,11 +66,8 @@ void expect_linear_field_reproduced(int dim) {
   // along x (and y) so that every row of the matrix matters
   const auto rho = [](const Vec3d& p) { return 1010.0 - 400.0 * p.z + 150.0 * p.x + 60.0 * p.y; };
   const Cloud c = half_space(dim, dp, rho);
-  MdbcLaw law;
-  law.rho0 = 1000;
-  law.two_d = dim == 2;
-  // the third layer of a wall at z = -2.5 dp: ghost at +2.5 dp, where the support is cut by the wall
-  for (const Vec3d a : {Vec3d(0.003, 0, -0.005), Vec3d(-0.002, dim == 3 ? 0.004 : 0.0, -0.025)}) {
+  const MdbcLaw law = water_law(dim);
+  for (const Vec3d& a : wall_particles(dim)) {
     const Vec3d ghost(a.x, a.y, -a.z);
     const MdbcSums s = sums_at(c, ghost, w, mass);
     double x[4];
@@ -106,10 +116,8 @@ void expect_linear_velocity_reproduced(int dim) {
     return Vec3d(0.2 + 3.0 * p.z - 1.0 * p.x, dim == 3 ? -0.1 + 2.0 * p.z : 0.0, -0.05 + 0.5 * p.x);
   };
   const Cloud c = half_space(dim, dp, rho);
-  MdbcLaw law;
-  law.rho0 = 1000;
-  law.two_d = dim == 2;
-  for (const Vec3d a : {Vec3d(0.003, 0, -0.005), Vec3d(-0.002, dim == 3 ? 0.004 : 0.0, -0.025)}) {
+  const MdbcLaw law = water_law(dim);
+  for (const Vec3d& a : wall_particles(dim)) {
     const Vec3d ghost(a.x, a.y, -a.z);
     const MdbcSums s = sums_at(c, ghost, w, mass);
     MdbcVelocitySums v;
