@@ -71,8 +71,7 @@ SHOAL_HD inline void add_mdbc_pair(MdbcSums& s, real m, real v, const Vec3f& r, 
 
 // The fluid velocity's sums at the ghost node: row c of component c, (sum V u_c W, sum V u_c grad W).
 struct MdbcVelocitySums {
-  double rhs[3][4] = {};
-  double shepard[3] = {};  // sum V u_c W (= rhs[c][0])
+  double rhs[3][4] = {};  // rhs[c][0] = sum V u_c W, the Shepard numerator
 };
 
 SHOAL_HD inline void add_mdbc_velocity(MdbcVelocitySums& s, real v, const Vec3f& u, const Vec3f& r, real w, real f) {
@@ -81,7 +80,6 @@ SHOAL_HD inline void add_mdbc_velocity(MdbcVelocitySums& s, real v, const Vec3f&
   for (int c = 0; c < 3; ++c) {
     s.rhs[c][0] += vw * uu[c];
     for (int i = 0; i < 3; ++i) s.rhs[c][i + 1] += vf * rr[i] * uu[c];
-    s.shepard[c] += vw * uu[c];
   }
 }
 
@@ -170,7 +168,7 @@ struct MdbcLaw {
       for (int i = 0; i < 4; ++i) rhs[c + 1][i] = v.rhs[c][i];
     const double det = s.shepard > 0 ? solve_mdbc_columns(s.a, rhs, 4, two_d, x) : 0.0;
     if (std::fabs(det) >= det_min) u_g = Vec3d(x[1][0], x[2][0], x[3][0]);
-    else if (s.shepard > 0) u_g = Vec3d(v.shepard[0], v.shepard[1], v.shepard[2]) * (1.0 / s.shepard);
+    else if (s.shepard > 0) u_g = Vec3d(v.rhs[0][0], v.rhs[1][0], v.rhs[2][0]) * (1.0 / s.shepard);
     else u_g = rest;
     return density_from(s, x[0], det, d);
   }

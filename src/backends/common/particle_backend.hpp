@@ -92,6 +92,7 @@ class ParticleBackend final : public Backend {
     needs_.mdbc = s.formulation.mdbc;
     needs_.mdbc_slip = s.formulation.mdbc && s.formulation.slip_mode != int(SlipMode::Vel0);
     mdbc_params_ = make_mdbc_params(s);
+    slip_params_ = make_slip_pair_params(s);
     shift_law_ = make_shift_law(s);
     if (needs_.advanced) {
       adv_law_ = make_advanced_shift_law(s);
@@ -201,9 +202,14 @@ class ParticleBackend final : public Backend {
   // mDBC: every boundary particle's density from the fluid at its ghost node (writes boundary densities, reads
   // fluid ones: no particle is both).
   void mdbc_pass() {
+    with_kernel([&](const auto& w) { mdbc_pass_with(w); });
+  }
+  // f(kernel) with the run's kernel (the passes outside the force loop, whose kernel the setup decides).
+  template <class F>
+  void with_kernel(F&& f) const {
     const Constants& c = setup_.constants;
-    if (setup_.formulation.kernel == KernelKind::Wendland) mdbc_pass_with(WendlandC2(c.h, c.dim));
-    else mdbc_pass_with(CubicSpline(c.h, c.dim));
+    if (setup_.formulation.kernel == KernelKind::Wendland) f(WendlandC2(c.h, c.dim));
+    else f(CubicSpline(c.h, c.dim));
   }
   template <class Kernel>
   void mdbc_pass_with(const Kernel& w) {
@@ -237,9 +243,7 @@ class ParticleBackend final : public Backend {
   // velocity in place of their motion's (which the force loop used, in continuity too). After every
   // interaction, so that a run without slip walls has no such loop.
   void slip_pass() {
-    const Constants& c = setup_.constants;
-    if (setup_.formulation.kernel == KernelKind::Wendland) slip_pass_kernel(WendlandC2(c.h, c.dim));
-    else slip_pass_kernel(CubicSpline(c.h, c.dim));
+    with_kernel([&](const auto& w) { slip_pass_kernel(w); });
   }
   template <class Kernel>
   void slip_pass_kernel(const Kernel& w) {
@@ -253,7 +257,7 @@ class ParticleBackend final : public Backend {
   void slip_pass_with(const Kernel& w, const Viscosity& visc) {
     const ParticleView in = view_of(f_, n_, 0);
     const NeighbourCells cells = exec_.cells();
-    const SlipPairParams p = make_slip_pair_params(setup_);
+    const SlipPairParams p = slip_params_;
     exec_.parallel_for(n_, [=] SHOAL_HD(std::uint32_t i) {
       if (in.type[i] != kFluid) return;
       in.ace[i] += slip_viscosity_correction(w, visc, p, cells, in, i);
@@ -650,6 +654,7 @@ class ParticleBackend final : public Backend {
   AdvancedShiftLaw adv_law_;
   SurfaceParams surface_params_;
   MdbcParams mdbc_params_;
+  SlipPairParams slip_params_;
   stage::Limits limits_;
 };
 

@@ -135,7 +135,7 @@ void expect_linear_velocity_reproduced(int dim) {
       EXPECT_NEAR((k == 0 ? u_g.x : k == 1 ? u_g.y : u_g.z), (k == 0 ? exact.x : k == 1 ? exact.y : exact.z), 1e-5)
           << "component " << k << " at the ghost of z = " << a.z;
     // the Shepard average misses the shear (the wall cuts the ghost node's support): the correction is tested
-    EXPECT_GT(std::fabs(v.shepard[0] / s.shepard - exact.x), 5e-5);  // 5x the tolerance above
+    EXPECT_GT(std::fabs(v.rhs[0][0] / s.shepard - exact.x), 5e-5);  // 5x the tolerance above
     // a wall moving along x at 0.1 m/s: no-slip mirrors the relative tangential velocity (the linear profile
     // continued through the interface: u(a) relative to the wall), free-slip copies it; neither lets the
     // fluid's normal velocity through (the normal part stays the wall's, zero)
